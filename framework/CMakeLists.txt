@@ -1,0 +1,58 @@
+# libfewgrasp: every framework area except the CLI and the torch-based learning module.
+# Sources are globbed per area, so adding a file to framework/src/<area>/ needs no edit here
+# (re-run cmake). Areas are listed explicitly so a reader sees what the library holds.
+set(FEWGRASP_CORE_AREAS
+  core plugin pipeline policy decoder executor scene planning
+  world dataset evaluation robot collision)
+set(_core_sources)
+foreach(area IN LISTS FEWGRASP_CORE_AREAS)
+  file(GLOB _s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
+  list(APPEND _core_sources ${_s})
+endforeach()
+
+add_library(fewgrasp SHARED ${_core_sources})
+add_library(fewgrasp::fewgrasp ALIAS fewgrasp)
+target_include_directories(fewgrasp PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(fewgrasp
+  PUBLIC Eigen3::Eigen opencv::core opencv::imgproc yaml-cpp spdlog::spdlog fmt::fmt
+         fcl ompl::ompl urdfdom::urdfdom_all Boost::filesystem Boost::serialization Boost::system
+  PRIVATE opencv::imgcodecs opencv::features2d ${CMAKE_DL_LIBS} Threads::Threads fewgrasp_warnings)
+target_compile_definitions(fewgrasp PRIVATE
+  FEWGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(fewgrasp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# libfewgrasp_learning: tensors, networks and training shared by the learned policies.
+file(GLOB _learning_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/learning/*.cpp)
+if(_learning_sources)
+  add_library(fewgrasp_learning SHARED ${_learning_sources})
+  add_library(fewgrasp::learning ALIAS fewgrasp_learning)
+  target_link_libraries(fewgrasp_learning PUBLIC fewgrasp ${TORCH_LIBRARIES} PRIVATE fewgrasp_warnings)
+  target_compile_options(fewgrasp_learning PUBLIC -Wno-unused-parameter)
+endif()
+
+# The `fewgrasp` program. Each subcommand is one file in src/cli/ that registers itself.
+file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(fewgrasp_cli ${_cli_sources})
+set_target_properties(fewgrasp_cli PROPERTIES OUTPUT_NAME fewgrasp)
+target_link_libraries(fewgrasp_cli PRIVATE fewgrasp CLI11::CLI11 opencv::imgcodecs fewgrasp_warnings)
+target_compile_definitions(fewgrasp_cli PRIVATE FEWGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(fewgrasp_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Installation and the CMake package for out-of-tree plugins: find_package(fewgrasp).
+set_target_properties(fewgrasp PROPERTIES EXPORT_NAME fewgrasp)
+install(TARGETS fewgrasp fewgrasp_warnings EXPORT fewgraspTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS fewgrasp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/fewgrasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT fewgraspTargets NAMESPACE fewgrasp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fewgrasp)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fewgraspConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/fewgraspConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fewgrasp)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fewgraspConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fewgraspConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fewgraspConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/FewgraspCoreDependencies.cmake ${PROJECT_SOURCE_DIR}/cmake/FewgraspPlugin.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fewgrasp)

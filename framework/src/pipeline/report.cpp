@@ -1,0 +1,18 @@
+#include "fewgrasp/pipeline/report.h"
+
+#include "fewgrasp/core/atomic_file.h"
+
+namespace fewgrasp {
+
+Report::Report(std::filesystem::path output_dir) : dir_(std::move(output_dir)) {}
+
+std::filesystem::path Report::addFigure(const std::string& name, const cv::Mat& rgb) {
+  const auto path = dir_ / "figures" / (name + ".png");
+  writePngAtomically(path, rgb);
+  figures_.push_back(path);
+  return path;
+}
+
+void Report::addNote(const std::string& line) { notes_.push_back(line); }
+
+}  // namespace fewgrasp

@@ -1,0 +1,2 @@
+fewgrasp_add_test(test_core SOURCES
+  camera_test.cpp random_test.cpp grasp_test.cpp atomic_file_test.cpp)
