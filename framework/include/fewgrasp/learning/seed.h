@@ -1,0 +1,15 @@
+#pragma once
+/// @file Making torch runs reproducible and sizing its thread pool.
+#include <cstdint>
+
+namespace fewgrasp::learning {
+
+/// Seeds torch's global generator (weight initialisation, any torch randomness). fewgrasp's own
+/// sampling uses fewgrasp::Rng; together a seed fixes a run.
+void seedTorch(std::uint64_t seed);
+
+/// Sets torch's intra-op threads (1 while other heavy jobs share the machine).
+/// Throws InputError for threads < 1.
+void setTorchThreads(int threads);
+
+}  // namespace fewgrasp::learning
