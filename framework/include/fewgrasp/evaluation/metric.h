@@ -37,10 +37,13 @@ struct BranchJudgement {
   bool correct() const { return status == BranchStatus::Correct; }
 };
 
-/// Judges one predicted grasp against the truth of its branch. `others` are the other
-/// branches' true grasps: a prediction nearer to one of them than to its own is Confused.
+/// Judges one predicted grasp against the true grasps of its branch (any one of them may be
+/// matched, e.g. the equivalent angles of a symmetric part; at least one, else UsageError).
+/// `others` are the other branches' true grasps: a prediction nearer to one of them than to
+/// every grasp of its own is Confused. Errors reported are those of the best-matching truth.
 /// `cell_px` is the size of a grid cell in pixels (> 0, else UsageError).
-BranchJudgement judgeBranch(const std::optional<PlanarGrasp>& prediction, const PlanarGrasp& truth,
+BranchJudgement judgeBranch(const std::optional<PlanarGrasp>& prediction,
+                            const std::vector<PlanarGrasp>& truths,
                             const std::vector<PlanarGrasp>& others, double cell_px,
                             const GraspTolerance& tolerance = {});
 
@@ -52,7 +55,7 @@ struct ExampleJudgement {
 
 /// Judges predictions[b] against truths[b] for every branch; sizes must agree (UsageError).
 ExampleJudgement judgeExample(const std::vector<std::optional<PlanarGrasp>>& predictions,
-                              const std::vector<PlanarGrasp>& truths, double cell_px,
+                              const std::vector<std::vector<PlanarGrasp>>& truths, double cell_px,
                               const GraspTolerance& tolerance = {});
 
 }  // namespace fewgrasp::evaluation
