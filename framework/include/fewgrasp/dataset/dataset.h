@@ -25,6 +25,7 @@
 #include "fewgrasp/core/grasp.h"
 #include "fewgrasp/core/rgbd_image.h"
 #include "fewgrasp/core/support_set.h"
+#include "fewgrasp/world/clutter.h"
 
 namespace fewgrasp::dataset {
 
@@ -34,12 +35,11 @@ inline constexpr int kFormatVersion = 1;
 /// The split names in their canonical order.
 inline const std::array<const char*, 4> kSplits = {"train", "test1", "test2", "noise"};
 
-/// How crowded a scene is (paper §IV-A): non-cluttered, object-rich/cluttered, dense clutter.
-enum class Clutter { NonCluttered, Cluttered, Dense };
-/// "N", "C", "D".
-std::string toString(Clutter clutter);
-/// Inverse of toString; false if `text` is none of N, C, D.
-bool parseClutter(const std::string& text, Clutter& clutter);
+/// How crowded a scene is (paper §IV-A): NonCluttered (N), Cluttered (C), Dense (D).
+/// toString / parseClutter come with it (fewgrasp/world/clutter.h).
+using world::Clutter;
+using world::parseClutter;
+using world::toString;
 
 /// One designated grasp of an object in an image.
 struct GraspLabel {
@@ -69,6 +69,8 @@ struct ObjectLabel {
 /// An example loaded into memory: the RGB-D image and every label.
 struct ExampleData {
   std::string id;
+  Clutter clutter = Clutter::NonCluttered;
+  bool noise = false;
   RgbdImage image;
   /// Every object in the scene (targets and distractors), in instance-map order.
   std::vector<ObjectLabel> objects;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fewgrasp/executor/executor.h"
+#include "fewgrasp/pipeline/diagnostics.h"
 #include "fewgrasp/plugin/registry.h"
 
 namespace fewgrasp {
