@@ -19,6 +19,9 @@ function(fewgrasp_add_test name)
                        PROPERTIES ENVIRONMENT "${T_ENVIRONMENT}")
 endfunction()
 
+# Test-double plugins (tests/plugin/fixtures) land here; any test may point a registry at them.
+set(FEWGRASP_FIXTURE_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+
 file(GLOB_RECURSE _test_lists LIST_DIRECTORIES false ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT _test_lists)
 foreach(_list IN LISTS _test_lists)

@@ -1,0 +1,3 @@
+name: discs
+scene: {plugin: test_discs
+policy:
