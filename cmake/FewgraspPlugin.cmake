@@ -9,6 +9,8 @@ function(fewgrasp_add_plugin name)
     PREFIX "lib"
     LIBRARY_OUTPUT_DIRECTORY ${FEWGRASP_BUILD_PLUGIN_DIR}
     CXX_VISIBILITY_PRESET hidden
-    VISIBILITY_INLINES_HIDDEN ON)
+    VISIBILITY_INLINES_HIDDEN ON
+    # Installed plugins sit in <libdir>/fewgrasp/plugins and find libfewgrasp* two levels up.
+    INSTALL_RPATH "$ORIGIN/../..")
   install(TARGETS ${name} LIBRARY DESTINATION ${FEWGRASP_INSTALL_PLUGIN_DIR})
 endfunction()

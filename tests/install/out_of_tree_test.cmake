@@ -1,0 +1,33 @@
+# Script run by ctest; see CMakeLists.txt beside it.
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "command failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(LAST_OUTPUT "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK_DIR})
+set(PREFIX ${WORK_DIR}/prefix)
+run(${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${PREFIX})
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/plugins/inspect_executor -B ${WORK_DIR}/build
+    -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+
+set(ENV{FEWGRASP_PLUGIN_PATH} "${WORK_DIR}/build/plugins:${FIXTURE_DIR}")
+run(${PREFIX}/bin/fewgrasp plugins list)
+if(NOT LAST_OUTPUT MATCHES "executor +inspect +1\\.0\\.0 +${WORK_DIR}/build/plugins/libfewgrasp_inspect\\.so")
+  message(FATAL_ERROR "plugins list does not show the out-of-tree plugin:\n${LAST_OUTPUT}")
+endif()
+
+configure_file(${PIPELINE_TEMPLATE} ${WORK_DIR}/inspect.yaml @ONLY)
+run(${PREFIX}/bin/fewgrasp run ${WORK_DIR}/inspect.yaml)
+if(NOT LAST_OUTPUT MATCHES "3/3 episodes succeeded")
+  message(FATAL_ERROR "pipeline with the out-of-tree executor did not succeed:\n${LAST_OUTPUT}")
+endif()
+foreach(f report.md results.csv figures/inspect_0.png)
+  if(NOT EXISTS ${WORK_DIR}/run/${f})
+    message(FATAL_ERROR "missing output ${WORK_DIR}/run/${f}")
+  endif()
+endforeach()
+message(STATUS "out-of-tree plugin built, listed and run")
