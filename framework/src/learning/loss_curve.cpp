@@ -1,0 +1,162 @@
+#include "fewgrasp/learning/loss_curve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/error.h"
+
+namespace fewgrasp::learning {
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream s(line);
+  while (std::getline(s, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+std::string formatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+LossCurve::LossCurve(std::vector<std::string> columns) : columns_(std::move(columns)) {
+  if (columns_.empty()) throw UsageError("LossCurve: no columns");
+}
+
+void LossCurve::add(double step, const std::vector<double>& values) {
+  if (values.size() != columns_.size())
+    throw UsageError("LossCurve::add: " + std::to_string(values.size()) + " values for " +
+                     std::to_string(columns_.size()) + " columns");
+  steps_.push_back(step);
+  values_.push_back(values);
+}
+
+void LossCurve::truncateAfter(double step) {
+  std::size_t keep = 0;
+  while (keep < steps_.size() && steps_[keep] <= step) ++keep;
+  steps_.resize(keep);
+  values_.resize(keep);
+}
+
+std::string LossCurve::toCsv() const {
+  std::ostringstream s;
+  s << "step";
+  for (const auto& c : columns_) s << "," << c;
+  s << "\n";
+  for (std::size_t r = 0; r < steps_.size(); ++r) {
+    s << formatNumber(steps_[r]);
+    for (double v : values_[r]) s << "," << (std::isnan(v) ? "" : formatNumber(v));
+    s << "\n";
+  }
+  return s.str();
+}
+
+void LossCurve::writeCsv(const std::filesystem::path& path) const { writeTextAtomically(path, toCsv()); }
+
+LossCurve LossCurve::readCsv(const std::filesystem::path& path) {
+  std::istringstream in(readTextFile(path));
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path.string() + ": empty loss-curve file");
+  auto header = splitCsv(line);
+  if (header.size() < 2 || header[0] != "step")
+    throw InputError(path.string() + ":1: expected a header 'step,<columns>', got '" + line + "'");
+  LossCurve curve(std::vector<std::string>(header.begin() + 1, header.end()));
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    auto cells = splitCsv(line);
+    if (cells.size() != header.size())
+      throw InputError(path.string() + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) +
+                       " fields, expected " + std::to_string(header.size()));
+    std::vector<double> values;
+    double step = 0;
+    try {
+      step = std::stod(cells[0]);
+      for (std::size_t i = 1; i < cells.size(); ++i)
+        values.push_back(cells[i].empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(cells[i]));
+    } catch (const std::exception&) {
+      throw InputError(path.string() + ":" + std::to_string(number) + ": not a number in '" + line + "'");
+    }
+    curve.add(step, values);
+  }
+  return curve;
+}
+
+void LossCurve::writePng(const std::filesystem::path& path, const std::string& title, bool log_y) const {
+  const int width = 900, height = 520, left = 80, right = 200, top = 40, bottom = 60;
+  cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const cv::Rect plot(left, top, width - left - right, height - top - bottom);
+  auto transform = [&](double v) { return log_y ? std::log10(v) : v; };
+  double x0 = 0, x1 = 1, y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
+  if (!steps_.empty()) {
+    x0 = steps_.front();
+    x1 = std::max(steps_.back(), x0 + 1);
+  }
+  for (const auto& row : values_)
+    for (double v : row)
+      if (std::isfinite(v) && (!log_y || v > 0)) {
+        y0 = std::min(y0, transform(v));
+        y1 = std::max(y1, transform(v));
+      }
+  if (!std::isfinite(y0)) { y0 = 0; y1 = 1; }
+  if (y1 - y0 < 1e-9) { y0 -= 0.5; y1 += 0.5; }
+  const double pad = 0.05 * (y1 - y0);
+  y0 -= pad;
+  y1 += pad;
+  auto px = [&](double step, double v) {
+    return cv::Point(int(plot.x + (step - x0) / (x1 - x0) * plot.width),
+                     int(plot.y + plot.height - (transform(v) - y0) / (y1 - y0) * plot.height));
+  };
+  const cv::Scalar black(0, 0, 0), grey(220, 220, 220);
+  // Axes with 5 ticks each; y tick labels show the value, not its logarithm.
+  for (int i = 0; i <= 5; ++i) {
+    const double fy = y0 + (y1 - y0) * i / 5.0;
+    const int yy = int(plot.y + plot.height - double(i) / 5.0 * plot.height);
+    cv::line(img, {plot.x, yy}, {plot.x + plot.width, yy}, grey, 1);
+    cv::putText(img, formatNumber(log_y ? std::pow(10.0, fy) : fy), {4, yy + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
+                cv::LINE_AA);
+    const double fx = x0 + (x1 - x0) * i / 5.0;
+    const int xx = int(plot.x + double(i) / 5.0 * plot.width);
+    cv::line(img, {xx, plot.y + plot.height}, {xx, plot.y + plot.height + 5}, black, 1);
+    cv::putText(img, formatNumber(fx), {xx - 15, plot.y + plot.height + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
+                cv::LINE_AA);
+  }
+  cv::rectangle(img, plot, black, 1);
+  cv::putText(img, title, {left, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
+  cv::putText(img, std::string("step") + (log_y ? "   (log scale)" : ""), {plot.x + plot.width / 2 - 30, height - 15},
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
+  static const cv::Scalar palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
+                                       {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127}};
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    const cv::Scalar colour = palette[c % 8];  // R-G-B order, as writePngAtomically expects
+    std::optional<cv::Point> prev;
+    for (std::size_t r = 0; r < steps_.size(); ++r) {
+      const double v = values_[r][c];
+      if (!std::isfinite(v) || (log_y && v <= 0)) continue;  // unmeasured rows leave a gap-free line
+      const cv::Point p = px(steps_[r], v);
+      if (prev) cv::line(img, *prev, p, colour, 1, cv::LINE_AA);
+      else cv::circle(img, p, 2, colour, -1);
+      prev = p;
+    }
+    const int ly = top + 20 + int(c) * 22;
+    cv::line(img, {width - right + 15, ly}, {width - right + 40, ly}, colour, 2);
+    cv::putText(img, columns_[c], {width - right + 45, ly + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
+  }
+  writePngAtomically(path, img);
+}
+
+}  // namespace fewgrasp::learning
