@@ -1,0 +1,63 @@
+#include "grconvnet_network.h"
+
+namespace fewgrasp::grconvnet {
+
+namespace nn = torch::nn;
+
+ResidualBlockImpl::ResidualBlockImpl(int c) {
+  conv1_ = register_module("conv1", nn::Conv2d(nn::Conv2dOptions(c, c, 3).padding(1)));
+  bn1_ = register_module("bn1", nn::BatchNorm2d(c));
+  conv2_ = register_module("conv2", nn::Conv2d(nn::Conv2dOptions(c, c, 3).padding(1)));
+  bn2_ = register_module("bn2", nn::BatchNorm2d(c));
+}
+
+torch::Tensor ResidualBlockImpl::forward(const torch::Tensor& x) {
+  torch::Tensor y = torch::relu(bn1_(conv1_(x)));
+  return bn2_(conv2_(y)) + x;
+}
+
+NetworkImpl::NetworkImpl(const NetworkOptions& o) : options_(o) {
+  const int c = o.channels;
+  conv1_ = register_module("conv1", nn::Conv2d(nn::Conv2dOptions(o.input_channels, c, 9).padding(4)));
+  bn1_ = register_module("bn1", nn::BatchNorm2d(c));
+  conv2_ = register_module("conv2", nn::Conv2d(nn::Conv2dOptions(c, 2 * c, 4).stride(2).padding(1)));
+  bn2_ = register_module("bn2", nn::BatchNorm2d(2 * c));
+  conv3_ = register_module("conv3", nn::Conv2d(nn::Conv2dOptions(2 * c, 4 * c, 4).stride(2).padding(1)));
+  bn3_ = register_module("bn3", nn::BatchNorm2d(4 * c));
+  residuals_ = register_module("residuals", nn::Sequential());
+  for (int i = 0; i < 5; ++i) residuals_->push_back(ResidualBlock(4 * c));
+  // Paddings and output paddings as in the authors' code: 56 -> 113 -> 225 -> 225, and the
+  // unpadded 2x2 heads bring it back to the input size (224).
+  conv4_ = register_module("conv4", nn::ConvTranspose2d(
+      nn::ConvTranspose2dOptions(4 * c, 2 * c, 4).stride(2).padding(1).output_padding(1)));
+  bn4_ = register_module("bn4", nn::BatchNorm2d(2 * c));
+  conv5_ = register_module("conv5", nn::ConvTranspose2d(
+      nn::ConvTranspose2dOptions(2 * c, c, 4).stride(2).padding(2).output_padding(1)));
+  bn5_ = register_module("bn5", nn::BatchNorm2d(c));
+  conv6_ = register_module("conv6", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(c, c, 9).padding(4)));
+  quality_ = register_module("quality", nn::Conv2d(nn::Conv2dOptions(c, 1, 2)));
+  cos_ = register_module("cos", nn::Conv2d(nn::Conv2dOptions(c, 1, 2)));
+  sin_ = register_module("sin", nn::Conv2d(nn::Conv2dOptions(c, 1, 2)));
+  width_ = register_module("width", nn::Conv2d(nn::Conv2dOptions(c, 1, 2)));
+  dropout_ = register_module("dropout", nn::Dropout(nn::DropoutOptions(o.dropout)));
+}
+
+NetworkOutput NetworkImpl::forward(const torch::Tensor& input) {
+  torch::Tensor x = torch::relu(bn1_(conv1_(input)));
+  x = torch::relu(bn2_(conv2_(x)));
+  x = torch::relu(bn3_(conv3_(x)));
+  x = residuals_->forward(x);
+  x = torch::relu(bn4_(conv4_(x)));
+  x = torch::relu(bn5_(conv5_(x)));
+  x = conv6_(x);
+  // One dropout per head, as in the original (each head sees its own mask).
+  return {quality_(dropout_(x)), cos_(dropout_(x)), sin_(dropout_(x)), width_(dropout_(x))};
+}
+
+std::int64_t parameterCount(torch::nn::Module& module) {
+  std::int64_t n = 0;
+  for (const auto& p : module.parameters()) n += p.numel();
+  return n;
+}
+
+}  // namespace fewgrasp::grconvnet
