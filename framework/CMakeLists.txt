@@ -3,7 +3,7 @@
 # (re-run cmake). Areas are listed explicitly so a reader sees what the library holds.
 set(FEWGRASP_CORE_AREAS
   core plugin pipeline policy decoder executor scene planning
-  world dataset evaluation robot collision)
+  world dataset evaluation robot collision execution)
 set(_core_sources)
 foreach(area IN LISTS FEWGRASP_CORE_AREAS)
   file(GLOB _s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
