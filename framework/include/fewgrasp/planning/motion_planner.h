@@ -1,20 +1,23 @@
 #pragma once
 /// @file The planner kind: collision-free arm motions for executors.
 ///
-/// The request and result types are defined by the planning module (issue: UR5 planning);
-/// this header fixes only the plugin interface so the core can build and pass one to an
-/// executor without knowing which planner it is.
+/// An executor calls planPickPlace on the MotionPlanner the pipeline hands it; the request
+/// and result types (planning_types.h) hold only Eigen and core types.
+#include "fewgrasp/planning/planning_types.h"
 #include "fewgrasp/plugin/plugin_api.h"
 
 namespace fewgrasp {
 
-/// A motion planner. Executors downcast to the planning module's concrete interface.
+/// A motion planner for pick-and-place with a parallel gripper.
 class MotionPlanner : public plugin::PluginBase {
  public:
   using Interface = MotionPlanner;
   ~MotionPlanner() override;
   /// Planner name and settings, one line, for reports.
   virtual std::string describe() const = 0;
+  /// Plans every leg of a pick and place. Thread safe: several threads may plan at once.
+  /// Expected failures come back as a status with a reason; only misuse throws.
+  virtual planning::PickPlacePlan planPickPlace(const planning::PickPlaceRequest& request) const = 0;
 };
 
 }  // namespace fewgrasp
