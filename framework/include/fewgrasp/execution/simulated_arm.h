@@ -1,0 +1,115 @@
+#pragma once
+/// @file The simulated arm: grasps, carries and releases objects of a world::Scene.
+///
+/// What the arm does to the scene is the consequence of the outcome model: a held object is
+/// removed from the table and moves rigidly with the gripper; released, it drops onto what is
+/// under it. Reorienting the held object (turning it 90 degrees about the closing axis) gives
+/// the paper's upright placement and peg insertion; their success follows from how the object
+/// really sits in the gripper, not from what the perception believed.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "fewgrasp/core/grasp.h"
+#include "fewgrasp/execution/grasp_outcome.h"
+#include "fewgrasp/execution/gripper.h"
+#include "fewgrasp/execution/placement.h"
+#include "fewgrasp/world/scene.h"
+
+namespace fewgrasp::execution {
+
+/// The object in the gripper: its model, where it lay, and the grasp that lifted it.
+struct HeldObject {
+  std::shared_ptr<const world::ObjectModel> model;
+  world::Pose2 pose_at_grasp;
+  InstanceGrasp grasp;
+  std::string part;
+};
+
+/// Outcome of standing the held object on its end.
+enum class UprightStatus {
+  Standing,   ///< head up within the tolerance
+  UpsideDown, ///< it stands, but on its head
+  Toppled,    ///< too tilted to stand: it fell over and lies on the table
+};
+/// "standing", "upside_down", "toppled".
+std::string toString(UprightStatus status);
+
+/// Result of SimulatedArm::placeUpright.
+struct UprightResult {
+  UprightStatus status = UprightStatus::Toppled;
+  double tilt_deg = 0;   ///< angle between the object's head axis and straight up
+  PlaceResult placed;
+  std::string reason;
+  bool ok() const { return status == UprightStatus::Standing; }
+};
+
+/// Outcome of inserting the held peg into a hole.
+enum class InsertStatus {
+  Inserted, ///< within the position and angle tolerances and the peg fits
+  Jammed,   ///< the peg is wider than the hole
+  Offset,   ///< the tip came down too far from the hole's centre
+  Tilted,   ///< the peg's axis is too far from vertical
+};
+/// "inserted", "jammed", "offset", "tilted".
+std::string toString(InsertStatus status);
+
+/// How precise an insertion has to be (the 2 mm and 5 degrees by default).
+struct InsertTolerance {
+  double position_m = 0.002;
+  double angle_deg = 5.0;
+};
+
+/// Result of SimulatedArm::insert.
+struct InsertResult {
+  InsertStatus status = InsertStatus::Offset;
+  double position_error_m = 0;  ///< tip to hole centre, in the table plane
+  double tilt_deg = 0;          ///< peg axis to straight down
+  double peg_radius_m = 0, hole_radius_m = 0;
+  PlaceResult placed;
+  std::string reason;
+  bool ok() const { return status == InsertStatus::Inserted; }
+};
+
+/// A gripper that acts on a scene. The gripper description is immutable; the held object is
+/// the per-episode state.
+class SimulatedArm {
+ public:
+  /// Throws UsageError if the gripper is invalid.
+  explicit SimulatedArm(GripperModel gripper = {});
+  const GripperModel& gripper() const { return gripper_; }
+  bool holding() const { return held_.has_value(); }
+  /// The held object; throws UsageError when holding nothing.
+  const HeldObject& held() const;
+
+  /// Executes a grasp. When the object is held it leaves the table (the scene loses it);
+  /// otherwise the scene is unchanged. Throws UsageError if already holding something.
+  GraspOutcome grasp(world::Scene& scene, const InstanceGrasp& grasp);
+
+  /// Carries the held object rigidly to a TCP at (x, y) with closing direction `yaw_rad` and
+  /// opens: it drops onto the highest surface under it. Throws UsageError if holding nothing.
+  PlaceResult place(world::Scene& scene, const Eigen::Vector2d& tcp_xy, double yaw_rad);
+
+  /// Turns the held object 90 degrees about the closing axis and stands it on the table
+  /// below a TCP at `tcp_xy` (closing direction unchanged). `turn` is +1 to turn the side
+  /// left of the closing direction up, -1 for the other way: the executor picks it from the
+  /// head direction it perceived. `tolerance_deg` is the largest tilt that still stands.
+  UprightResult placeUpright(world::Scene& scene, const Eigen::Vector2d& tcp_xy, int turn, double tolerance_deg);
+
+  /// Turns the held peg 90 degrees (as placeUpright, `turn` chosen to point its tip, p2,
+  /// down), moves the TCP over `tcp_xy` and pushes it into the hole of scene object `hole`
+  /// (the p2 of its designated point). The peg stays in the hole when inserted; otherwise it
+  /// is released lying where it came down.
+  InsertResult insert(world::Scene& scene, std::size_t hole, const Eigen::Vector2d& tcp_xy, int turn,
+                      const InsertTolerance& tolerance);
+
+  /// Where the tip (p2) of the held object would be, relative to the TCP, after the turn:
+  /// robot-frame offset (x, y, z). What a calibrated robot would know only approximately.
+  Eigen::Vector3d turnedOffset(const Eigen::Vector2d& object_point, int turn) const;
+
+ private:
+  GripperModel gripper_;
+  std::optional<HeldObject> held_;
+};
+
+}  // namespace fewgrasp::execution

@@ -1,0 +1,202 @@
+#include "fewgrasp/execution/grasp_outcome.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "fewgrasp/execution/object_geometry.h"
+
+namespace fewgrasp::execution {
+
+std::string toString(GraspStatus s) {
+  switch (s) {
+    case GraspStatus::Held: return "held";
+    case GraspStatus::OpeningOutOfRange: return "opening_out_of_range";
+    case GraspStatus::FingerCollision: return "finger_collision";
+    case GraspStatus::TooNarrow: return "too_narrow";
+    case GraspStatus::Missed: return "missed";
+    case GraspStatus::TwoObjects: return "two_objects";
+    case GraspStatus::Damaged: return "damaged";
+    case GraspStatus::Slipped: return "slipped";
+  }
+  return "?";
+}
+
+double graspTipHeight(double surface_z, double finger_depth, double min_tip_z) {
+  return std::max(min_tip_z, surface_z - std::min(surface_z / 2, finger_depth));
+}
+
+namespace {
+
+constexpr double kStep = 0.0005;    // grasp-line scan resolution (m)
+constexpr double kGravity = 9.81;
+
+double mm(double m) { return m * 1000.0; }
+
+struct LineHit {
+  int object = -1;
+  int part = -1;
+  double s = 0;
+};
+
+// First material met walking along the grasp line from s0 towards s1 at height z.
+LineHit firstMaterial(const world::Scene& scene, const Eigen::Vector2d& c, const Eigen::Vector2d& d, double z,
+                      double s0, double s1) {
+  const double dir = s1 >= s0 ? 1.0 : -1.0;
+  const int n = int(std::floor(std::abs(s1 - s0) / kStep)) + 1;
+  for (int k = 0; k < n; ++k) {
+    const double s = s0 + dir * k * kStep;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+      if (auto p = partAt(scene.objects[i], c + s * d, z)) return {int(i), *p, s};
+  }
+  return {};
+}
+
+// Extent of object `i` along the grasp line at height z, as the run of material through s.
+double runWidth(const world::PlacedObject& o, const Eigen::Vector2d& c, const Eigen::Vector2d& d, double z, double s) {
+  double lo = s, hi = s;
+  while (hi - s < 0.3 && partAt(o, c + (hi + kStep) * d, z)) hi += kStep;
+  while (s - lo < 0.3 && partAt(o, c + (lo - kStep) * d, z)) lo -= kStep;
+  return hi - lo + kStep;
+}
+
+// Highest surface (and its object) above the samples.
+std::pair<double, int> highestAbove(const world::Scene& scene, const std::vector<Eigen::Vector2d>& samples) {
+  double top = 0;
+  int who = -1;
+  for (const auto& p : samples)
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+      if (auto t = topOf(scene.objects[i], p); t && *t > top) { top = *t; who = int(i); }
+  return {top, who};
+}
+
+}  // namespace
+
+GraspOutcome evaluateGrasp(const world::Scene& scene, const GripperModel& g, const InstanceGrasp& grasp) {
+  g.validate();
+  GraspOutcome out;
+  const double w = grasp.width_m, z = grasp.position.z();
+  const Eigen::Vector2d c = grasp.position.head<2>();
+  const Eigen::Vector2d d(std::cos(grasp.yaw_rad), std::sin(grasp.yaw_rad));
+  const Eigen::Vector2d n(-d.y(), d.x());
+  auto idOf = [&](int i) { return i < 0 ? std::string("the table") : scene.objects[std::size_t(i)].model->id; };
+
+  if (!(w > 0) || w > g.stroke_m + 1e-9) {
+    out.status = GraspStatus::OpeningOutOfRange;
+    out.reason = fmt::format("commanded opening {:.1f} mm is outside the gripper's (0, {:.1f}] mm", mm(w), mm(g.stroke_m));
+    return out;
+  }
+
+  // The object being grasped: the material on the grasp line, at tip height, nearest the TCP.
+  LineHit target;
+  for (int k = 0; k * kStep <= w / 2 && target.object < 0; ++k)
+    for (double s : {k * kStep, -k * kStep}) {
+      for (std::size_t i = 0; i < scene.objects.size() && target.object < 0; ++i)
+        if (auto p = partAt(scene.objects[i], c + s * d, z)) target = {int(i), *p, s};
+      if (target.object >= 0) break;
+    }
+
+  // 1. Descent: the table, the palm, then each finger.
+  if (z < -1e-9) {
+    out.status = GraspStatus::FingerCollision;
+    out.object = target.object;
+    out.reason = fmt::format("the finger tips were sent {:.1f} mm below the table top", mm(-z));
+    return out;
+  }
+  const double palm_bottom = z + g.finger_length_m;
+  const auto [palm_top, palm_hit] =
+      highestAbove(scene, rectangleSamples(c, d, w + 2 * g.finger_thickness_m, g.palm_width_m, 9, 7));
+  if (palm_top > palm_bottom + g.contact_tolerance_m) {
+    out.status = GraspStatus::FingerCollision;
+    out.object = target.object;
+    out.obstacle = palm_hit;
+    out.reason = fmt::format("the palm hits {} ({:.0f} mm high) before the finger tips reach {:.0f} mm",
+                             idOf(palm_hit), mm(palm_top), mm(z));
+    return out;
+  }
+  std::optional<GraspOutcome> narrow;
+  for (int side : {-1, 1}) {
+    const Eigen::Vector2d fc = c + side * (w / 2 + g.finger_thickness_m / 2) * d;
+    const auto [top, hit] = highestAbove(scene, rectangleSamples(fc, d, g.finger_thickness_m, g.finger_width_m, 5, 7));
+    if (top <= z + g.contact_tolerance_m) continue;
+    if (hit == target.object) {
+      if (narrow) continue;
+      GraspOutcome o;
+      o.status = GraspStatus::TooNarrow;
+      o.object = hit;
+      o.part = scene.objects[std::size_t(hit)].model->parts[std::size_t(target.part)].name;
+      o.part_width_m = runWidth(scene.objects[std::size_t(hit)], c, d, z, target.s);
+      o.reason = fmt::format("the opening ({:.0f} mm) is narrower than the {} of {} at the grasp line ({:.0f} mm): "
+                             "a finger lands on it",
+                             mm(w), o.part, idOf(hit), mm(o.part_width_m));
+      narrow = o;
+      continue;
+    }
+    out.status = GraspStatus::FingerCollision;
+    out.object = target.object;
+    out.obstacle = hit;
+    out.reason = fmt::format("the {} finger lands on {} ({:.0f} mm high; finger tips at {:.0f} mm)",
+                             side < 0 ? "first" : "second", idOf(hit), mm(top), mm(z));
+    return out;
+  }
+  if (narrow) return *narrow;
+
+  // 2. Closing: each finger stops at the first material it meets.
+  if (target.object < 0) {
+    out.status = GraspStatus::Missed;
+    out.reason = fmt::format("the fingers closed on nothing ({:.0f} mm opening, tips {:.0f} mm above the table)",
+                             mm(w), mm(z));
+    return out;
+  }
+  const LineHit a = firstMaterial(scene, c, d, z, -w / 2, w / 2);
+  const LineHit b = firstMaterial(scene, c, d, z, w / 2, -w / 2);
+  if (a.object != b.object) {
+    out.status = GraspStatus::TwoObjects;
+    out.object = target.object;
+    out.obstacle = a.object == target.object ? b.object : a.object;
+    out.reason = fmt::format("the fingers closed on two objects at once: {} and {}", idOf(a.object), idOf(b.object));
+    return out;
+  }
+  const world::PlacedObject& obj = scene.objects[std::size_t(a.object)];
+  const world::Part& pa = obj.model->parts[std::size_t(a.part)];
+  const world::Part& pb = obj.model->parts[std::size_t(b.part)];
+  out.object = a.object;
+  out.part = pa.name == pb.name ? pa.name : pa.name + "+" + pb.name;
+  out.part_width_m = b.s - a.s + kStep;
+
+  // 3. Squeezing a fragile part breaks it.
+  if (pa.fragile || pb.fragile) {
+    out.status = GraspStatus::Damaged;
+    out.reason = fmt::format("squeezed the fragile {} of {}", pa.fragile ? pa.name : pb.name, obj.model->id);
+    return out;
+  }
+
+  // 4. Lifting: the weight twists the object about the closing axis; pad friction resists.
+  const double mass = obj.model->mass();
+  const double mu = std::min(pa.friction, pb.friction);
+  const Eigen::Vector2d com = obj.pose.toRobot(obj.model->centreOfMass()).head<2>();
+  const double lever = std::abs((com - c).dot(n));
+  out.weight_torque_nm = mass * kGravity * lever;
+  out.friction_torque_nm = 2.0 * mu * g.grip_force_n * g.pad_torsion_radius_m;
+  if (mass * kGravity > 2.0 * mu * g.grip_force_n) {
+    out.status = GraspStatus::Slipped;
+    out.reason = fmt::format("{} ({:.2f} kg) is heavier than the pads' friction holds ({:.1f} N)", obj.model->id, mass,
+                             2.0 * mu * g.grip_force_n);
+    return out;
+  }
+  if (out.weight_torque_nm > out.friction_torque_nm) {
+    out.status = GraspStatus::Slipped;
+    out.reason = fmt::format("{} ({:.2f} kg) has its centre of mass {:.0f} mm from the grasp line: {:.2f} N*m twists "
+                             "it out of the pads, which hold {:.2f} N*m",
+                             obj.model->id, mass, mm(lever), out.weight_torque_nm, out.friction_torque_nm);
+    return out;
+  }
+  out.status = GraspStatus::Held;
+  out.reason = fmt::format("held {} by the {} ({:.0f} mm wide at the grasp line)", obj.model->id, out.part,
+                           mm(out.part_width_m));
+  return out;
+}
+
+}  // namespace fewgrasp::execution

@@ -1,0 +1,210 @@
+#include "fewgrasp/execution/simulated_arm.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/execution/object_geometry.h"
+#include "fewgrasp/execution/standing.h"
+
+namespace fewgrasp::execution {
+
+std::string toString(UprightStatus s) {
+  switch (s) {
+    case UprightStatus::Standing: return "standing";
+    case UprightStatus::UpsideDown: return "upside_down";
+    case UprightStatus::Toppled: return "toppled";
+  }
+  return "?";
+}
+
+std::string toString(InsertStatus s) {
+  switch (s) {
+    case InsertStatus::Inserted: return "inserted";
+    case InsertStatus::Jammed: return "jammed";
+    case InsertStatus::Offset: return "offset";
+    case InsertStatus::Tilted: return "tilted";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// Rotation by turn * 90 degrees about the horizontal unit axis d: R v = s (d x v) + d (d . v).
+// With turn = +1 the direction z x d (left of the closing direction) goes to +z.
+Eigen::Vector3d turned(const Eigen::Vector3d& v, const Eigen::Vector3d& d, int turn) {
+  return double(turn) * d.cross(v) + d * d.dot(v);
+}
+
+// Robot-frame 3-D position, at grasp time, of an object-frame point on the object's axis
+// (mid-height of the part it lies on).
+Eigen::Vector3d pointOnAxis(const HeldObject& h, const Eigen::Vector2d& p) {
+  double z = h.model->height() / 2;
+  for (const auto& part : h.model->parts)
+    if (part.topAt(p)) { z = part.profile.bottom_m + part.profile.height_m / 2; break; }
+  return h.pose_at_grasp.toRobot(p, z);
+}
+
+Eigen::Vector3d closingAxis(const InstanceGrasp& g) { return {std::cos(g.yaw_rad), std::sin(g.yaw_rad), 0.0}; }
+
+void checkTurn(int turn) {
+  if (turn != 1 && turn != -1) throw UsageError("SimulatedArm: turn must be +1 or -1, got " + std::to_string(turn));
+}
+
+// The designated point with a second point (the head), or the first point.
+const world::DesignatedPoint& headPoint(const world::ObjectModel& m) {
+  for (const auto& p : m.points)
+    if (p.second_point) return p;
+  headAxis(m);  // throws with the object's name
+  return m.points.front();
+}
+
+// Half the width across `axis` of the part under object-frame point p.
+double halfWidthAcross(const world::ObjectModel& m, const Eigen::Vector2d& p, const Eigen::Vector2d& axis) {
+  const Eigen::Vector2d v(-axis.y(), axis.x());
+  auto covered = [&](const Eigen::Vector2d& q) {
+    for (const auto& part : m.parts)
+      if (part.topAt(q)) return true;
+    return false;
+  };
+  double a = 0, b = 0;
+  while (a < 0.2 && covered(p + (a + 2.5e-4) * v)) a += 2.5e-4;
+  while (b < 0.2 && covered(p - (b + 2.5e-4) * v)) b += 2.5e-4;
+  return (a + b) / 2;
+}
+
+// Free radius around object-frame point p: the nearest material in 36 directions.
+double freeRadius(const world::ObjectModel& m, const Eigen::Vector2d& p) {
+  double best = 0.2;
+  for (int k = 0; k < 36; ++k) {
+    const Eigen::Vector2d dir(std::cos(k * M_PI / 18), std::sin(k * M_PI / 18));
+    for (double s = 0; s < best; s += 2.5e-4) {
+      bool hit = false;
+      for (const auto& part : m.parts) hit = hit || part.topAt(p + s * dir).has_value();
+      if (hit) { best = s; break; }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+SimulatedArm::SimulatedArm(GripperModel gripper) : gripper_(gripper) { gripper_.validate(); }
+
+const HeldObject& SimulatedArm::held() const {
+  if (!held_) throw UsageError("SimulatedArm::held: the gripper holds nothing");
+  return *held_;
+}
+
+GraspOutcome SimulatedArm::grasp(world::Scene& scene, const InstanceGrasp& g) {
+  if (held_) throw UsageError("SimulatedArm::grasp: already holding " + held_->model->id);
+  GraspOutcome o = evaluateGrasp(scene, gripper_, g);
+  if (o.held()) {
+    const auto& obj = scene.objects[std::size_t(o.object)];
+    held_ = HeldObject{obj.model, obj.pose, g, o.part};
+    scene.remove(std::size_t(o.object));
+  }
+  return o;
+}
+
+PlaceResult SimulatedArm::place(world::Scene& scene, const Eigen::Vector2d& tcp_xy, double yaw_rad) {
+  const HeldObject h = held();
+  // The object keeps its pose relative to the gripper: T_obj' = T_tcp' * T_tcp^-1 * T_obj.
+  const double dyaw = yaw_rad - h.grasp.yaw_rad;
+  const Eigen::Vector2d rel(h.pose_at_grasp.x - h.grasp.position.x(), h.pose_at_grasp.y - h.grasp.position.y());
+  const Eigen::Vector2d moved = tcp_xy + Eigen::Rotation2Dd(dyaw) * rel;
+  held_.reset();
+  return dropObject(scene, h.model, moved.x(), moved.y(), h.pose_at_grasp.yaw_rad + dyaw);
+}
+
+Eigen::Vector3d SimulatedArm::turnedOffset(const Eigen::Vector2d& object_point, int turn) const {
+  checkTurn(turn);
+  const HeldObject& h = held();
+  return turned(pointOnAxis(h, object_point) - h.grasp.position, closingAxis(h.grasp), turn);
+}
+
+UprightResult SimulatedArm::placeUpright(world::Scene& scene, const Eigen::Vector2d& tcp_xy, int turn,
+                                         double tolerance_deg) {
+  checkTurn(turn);
+  const HeldObject h = held();
+  const Eigen::Vector2d u_obj = headAxis(*h.model);
+  const Eigen::Vector2d u2 = h.pose_at_grasp.direction(std::atan2(u_obj.y(), u_obj.x()));
+  const Eigen::Vector3d up = turned({u2.x(), u2.y(), 0.0}, closingAxis(h.grasp), turn);
+  UprightResult r;
+  r.tilt_deg = std::acos(std::clamp(up.z(), -1.0, 1.0)) * kRadToDeg;
+  if (r.tilt_deg > tolerance_deg && r.tilt_deg < 180.0 - tolerance_deg) {
+    r.status = UprightStatus::Toppled;
+    r.placed = place(scene, tcp_xy, h.grasp.yaw_rad);
+    r.reason = fmt::format("{} was set down {:.0f} degrees from upright (at most {:.0f} stand) and fell over",
+                           h.model->id, r.tilt_deg, tolerance_deg);
+    return r;
+  }
+  // It stands on whichever end is down: the point of its axis furthest along -up.
+  const bool head_up = r.tilt_deg <= tolerance_deg;
+  const world::DesignatedPoint& hp = headPoint(*h.model);
+  double lo = 1e9, hi = -1e9;
+  for (const auto& part : h.model->parts)
+    for (const auto& v : part.outline) { lo = std::min(lo, v.dot(u_obj)); hi = std::max(hi, v.dot(u_obj)); }
+  const double t0 = hp.position.dot(u_obj);
+  const Eigen::Vector2d end = hp.position + ((head_up ? lo : hi) - t0) * u_obj;
+  const Eigen::Vector3d off = turned(pointOnAxis(h, end) - h.grasp.position, closingAxis(h.grasp), turn);
+  held_.reset();
+  r.placed = dropObject(scene, standingModel(*h.model, head_up ? u_obj : Eigen::Vector2d(-u_obj)),
+                        tcp_xy.x() + off.x(), tcp_xy.y() + off.y(), 0.0);
+  r.status = head_up ? UprightStatus::Standing : UprightStatus::UpsideDown;
+  r.reason = head_up ? fmt::format("{} stands {:.0f} degrees from upright", h.model->id, r.tilt_deg)
+                     : fmt::format("{} stands on its head ({:.0f} degrees from upright)", h.model->id, r.tilt_deg);
+  return r;
+}
+
+InsertResult SimulatedArm::insert(world::Scene& scene, std::size_t hole, const Eigen::Vector2d& tcp_xy, int turn,
+                                  const InsertTolerance& tol) {
+  checkTurn(turn);
+  const HeldObject h = held();
+  if (hole >= scene.objects.size())
+    throw UsageError("SimulatedArm::insert: hole object " + std::to_string(hole) + " but the scene has " +
+                     std::to_string(scene.objects.size()) + " objects");
+  const auto& block = scene.objects[hole];
+  const world::DesignatedPoint& hole_point = headPoint(*block.model);
+  const Eigen::Vector2d hole_xy = block.pose.toRobot(*hole_point.second_point).head<2>();
+
+  const Eigen::Vector2d u_obj = headAxis(*h.model);  // towards the tip (p2)
+  const world::DesignatedPoint& peg_point = headPoint(*h.model);
+  const Eigen::Vector3d tip = turnedOffset(*peg_point.second_point, turn);
+  const Eigen::Vector2d u2 = h.pose_at_grasp.direction(std::atan2(u_obj.y(), u_obj.x()));
+  const Eigen::Vector3d axis = turned({u2.x(), u2.y(), 0.0}, closingAxis(h.grasp), turn);
+
+  InsertResult r;
+  r.tilt_deg = std::acos(std::clamp(-axis.z(), -1.0, 1.0)) * kRadToDeg;
+  r.position_error_m = (tcp_xy + tip.head<2>() - hole_xy).norm();
+  r.peg_radius_m = halfWidthAcross(*h.model, *peg_point.second_point, u_obj);
+  r.hole_radius_m = freeRadius(*block.model, *hole_point.second_point);
+  if (r.tilt_deg > tol.angle_deg) {
+    r.status = InsertStatus::Tilted;
+    r.reason = fmt::format("the peg came down {:.1f} degrees from vertical (at most {:.1f})", r.tilt_deg, tol.angle_deg);
+  } else if (r.position_error_m > tol.position_m) {
+    r.status = InsertStatus::Offset;
+    r.reason = fmt::format("the tip came down {:.1f} mm from the hole's centre (at most {:.1f} mm)",
+                           r.position_error_m * 1000, tol.position_m * 1000);
+  } else if (r.peg_radius_m >= r.hole_radius_m) {
+    r.status = InsertStatus::Jammed;
+    r.reason = fmt::format("the peg ({:.1f} mm across) is wider than the hole ({:.1f} mm)", 2000 * r.peg_radius_m,
+                           2000 * r.hole_radius_m);
+  } else {
+    r.status = InsertStatus::Inserted;
+    r.reason = fmt::format("inserted {:.1f} mm from the centre, {:.1f} degrees from vertical",
+                           r.position_error_m * 1000, r.tilt_deg);
+    held_.reset();
+    r.placed = dropObject(scene, standingModel(*h.model, -u_obj), hole_xy.x(), hole_xy.y(), 0.0);
+    return r;
+  }
+  r.placed = place(scene, tcp_xy, h.grasp.yaw_rad);
+  return r;
+}
+
+}  // namespace fewgrasp::execution
