@@ -1,0 +1,1 @@
+fewgrasp_add_test(test_execution SOURCES grasp_outcome_test.cpp simulated_arm_test.cpp)

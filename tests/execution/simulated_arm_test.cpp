@@ -1,0 +1,146 @@
+// The simulated arm: what grasping, carrying and releasing do to the scene.
+#include <gtest/gtest.h>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/execution/placement.h"
+#include "fewgrasp/execution/simulated_arm.h"
+#include "test_objects.h"
+
+using namespace fewgrasp;
+using namespace fewgrasp::execution;
+using namespace fewgrasp::execution::test;
+
+namespace {
+constexpr double kAcrossX = M_PI / 2;
+}
+
+TEST(SimulatedArm, AHeldObjectLeavesTheTableAndAFailedGraspChangesNothing) {
+  world::Scene s;
+  s.add(block("target", 0.08, 0.03, 0.02), {0.45, 0.0, 0.0, 0.0});
+  s.add(block("other", 0.05, 0.03, 0.02), {0.35, 0.1, 0.0, 0.0});
+  SimulatedArm arm;
+  const auto miss = arm.grasp(s, grasp(0.45, 0, 0.01, kAcrossX, 0.025));  // too narrow
+  EXPECT_EQ(miss.status, GraspStatus::TooNarrow);
+  EXPECT_FALSE(arm.holding());
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.objects[0].pose.x, 0.45);
+
+  const auto ok = arm.grasp(s, grasp(0.45, 0, 0.01, kAcrossX, 0.045));
+  ASSERT_TRUE(ok.held()) << ok.reason;
+  EXPECT_TRUE(arm.holding());
+  EXPECT_EQ(arm.held().model->id, "target");
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.find("target"), -1);
+  EXPECT_DOUBLE_EQ(s.surfaceHeightAt({0.45, 0.0}), 0.0);
+  EXPECT_THROW(arm.grasp(s, grasp(0.35, 0.1, 0.01, kAcrossX, 0.045)), UsageError);
+}
+
+TEST(SimulatedArm, TheObjectMovesRigidlyWithTheGripper) {
+  world::Scene s;
+  const world::Pose2 start{0.40, 0.05, 0.3, 0.0};
+  s.add(block("target", 0.08, 0.03, 0.02), start);
+  SimulatedArm arm;
+  // Grasp 20 mm from the object's origin along its length, closing across it.
+  const Eigen::Vector3d tcp = start.toRobot({0.02, 0.0}, 0.01);
+  ASSERT_TRUE(arm.grasp(s, grasp(tcp.x(), tcp.y(), 0.01, 0.3 + kAcrossX, 0.045)).held());
+  // Carry it to (0.5, -0.1) and turn the gripper a further 90 degrees.
+  const PlaceResult p = arm.place(s, {0.5, -0.1}, 0.3 + kAcrossX + M_PI / 2);
+  EXPECT_FALSE(arm.holding());
+  EXPECT_NEAR(p.pose.yaw_rad, 0.3 + M_PI / 2, 1e-12);
+  // The grasp point is now under the TCP.
+  const Eigen::Vector3d g = p.pose.toRobot({0.02, 0.0});
+  EXPECT_NEAR(g.x(), 0.5, 1e-12);
+  EXPECT_NEAR(g.y(), -0.1, 1e-12);
+  EXPECT_EQ(p.support, -1);
+  EXPECT_DOUBLE_EQ(p.pose.base_z, 0.0);
+  EXPECT_EQ(s.find("target"), int(p.index));
+  EXPECT_NEAR(s.surfaceHeightAt({0.5, -0.1}), 0.02, 1e-9);
+}
+
+TEST(SimulatedArm, ReleasedIntoABoxItLiesInsideOnTheWallsItRestsOnTheRim) {
+  for (const auto& [dx, expected] : std::vector<std::pair<double, Containment>>{
+           {0.0, Containment::Inside}, {0.055, Containment::OnRim}, {0.2, Containment::Outside}}) {
+    world::Scene s;
+    const std::size_t bin = s.add(box("bin"), {0.45, -0.1, 0.0, 0.0});
+    s.add(block("cube", 0.03, 0.03, 0.03), {0.30, 0.1, 0.0, 0.0});
+    SimulatedArm arm;
+    ASSERT_TRUE(arm.grasp(s, grasp(0.30, 0.1, 0.015, kAcrossX, 0.045)).held());
+    const PlaceResult p = arm.place(s, {0.45 + dx, -0.1}, kAcrossX);
+    EXPECT_EQ(containment(s, bin, p.index), expected) << "offset " << dx;
+    if (expected == Containment::Inside) {
+      EXPECT_NEAR(p.pose.base_z, 0.004, 1e-9);  // on the floor
+      EXPECT_EQ(p.support, int(bin));
+    }
+    if (expected == Containment::OnRim) EXPECT_NEAR(p.pose.base_z, 0.045, 1e-9);
+  }
+}
+
+TEST(SimulatedArm, UprightPlacementStandsTheBottleOnlyWhenTurnedHeadUp) {
+  auto attempt = [](double yaw_error, int turn) {
+    world::Scene s;
+    s.add(bottle("bottle"), {0.45, 0.0, 0.0, 0.0});
+    SimulatedArm arm;
+    const auto g = arm.grasp(s, grasp(0.45, 0, 0.025, kAcrossX + yaw_error, 0.08));
+    EXPECT_TRUE(g.held()) << g.reason;
+    UprightResult r = arm.placeUpright(s, {0.40, 0.10}, turn, 20.0);
+    return std::make_pair(r, s);
+  };
+  // Closing along +y, the head (+x) lies right of the closing direction: turn -1 lifts it.
+  const auto [up, s_up] = attempt(0.0, -1);
+  EXPECT_EQ(up.status, UprightStatus::Standing) << up.reason;
+  EXPECT_NEAR(up.tilt_deg, 0.0, 1e-6);
+  ASSERT_EQ(s_up.objects.size(), 1u);
+  EXPECT_EQ(s_up.objects[0].model->id, "bottle");
+  // It stands under the TCP, as tall as the bottle is long (150 mm).
+  EXPECT_NEAR(s_up.surfaceHeightAt({0.40, 0.10}), 0.151, 0.002);
+
+  const auto [down, s_down] = attempt(0.0, +1);
+  EXPECT_EQ(down.status, UprightStatus::UpsideDown) << down.reason;
+  EXPECT_NEAR(down.tilt_deg, 180.0, 1e-6);
+
+  const auto [tilted, s_t] = attempt(30.0 * M_PI / 180, -1);
+  EXPECT_EQ(tilted.status, UprightStatus::Toppled) << tilted.reason;
+  EXPECT_NEAR(tilted.tilt_deg, 30.0, 1e-6);
+  EXPECT_LT(s_t.objects[0].model->height(), 0.06);  // lying again, not standing
+}
+
+TEST(SimulatedArm, InsertionNeedsPositionAngleAndAPegThatFits) {
+  struct Case {
+    double peg_d, yaw_error_deg, offset_m;
+    InsertStatus expected;
+  };
+  for (const Case& c : {Case{0.02, 0, 0, InsertStatus::Inserted}, Case{0.02, 0, 0.003, InsertStatus::Offset},
+                        Case{0.02, 10, 0, InsertStatus::Tilted}, Case{0.03, 0, 0, InsertStatus::Jammed}}) {
+    world::Scene s;
+    s.add(peg("peg", c.peg_d), {0.40, 0.10, 0.0, 0.0});
+    const std::size_t hole = s.add(holeBlock("block", 0.013), {0.50, -0.05, 0.0, 0.0});
+    SimulatedArm arm;
+    const auto g = arm.grasp(s, grasp(0.39, 0.10, c.peg_d / 2, kAcrossX + c.yaw_error_deg * M_PI / 180, c.peg_d + 0.014));
+    ASSERT_TRUE(g.held()) << g.reason;
+    // Closing along +y with the tip at +x: turn +1 points the tip down, straight under the TCP.
+    const Eigen::Vector3d tip = arm.turnedOffset({0.037, 0.0}, +1);
+    if (c.yaw_error_deg == 0) {
+      EXPECT_NEAR(tip.head<2>().norm(), 0.0, 1e-9);
+      EXPECT_NEAR(tip.z(), -0.047, 1e-9);
+    }
+    const InsertResult r = arm.insert(s, hole - 1, {0.50 + c.offset_m, -0.05}, +1, InsertTolerance{});
+    EXPECT_EQ(r.status, c.expected) << r.reason;
+    EXPECT_NEAR(r.hole_radius_m, 0.013, 0.0005);
+    EXPECT_NEAR(r.peg_radius_m, c.peg_d / 2, 0.0005);
+    EXPECT_FALSE(arm.holding());
+    if (c.expected == InsertStatus::Inserted) {
+      const auto& placed = s.objects[r.placed.index];
+      EXPECT_DOUBLE_EQ(placed.pose.base_z, 0.0);  // down in the hole, not on the block
+      EXPECT_NEAR(s.surfaceHeightAt({0.50, -0.05}), 0.08, 0.002);
+    }
+  }
+}
+
+TEST(SimulatedArm, ReorientingNeedsAHeadPoint) {
+  world::Scene s;
+  s.add(block("plain", 0.08, 0.03, 0.02), {0.45, 0.0, 0.0, 0.0});
+  SimulatedArm arm;
+  ASSERT_TRUE(arm.grasp(s, grasp(0.45, 0, 0.01, kAcrossX, 0.045)).held());
+  EXPECT_THROW(arm.placeUpright(s, {0.4, 0.1}, -1, 20.0), UsageError);
+  EXPECT_THROW(arm.placeUpright(s, {0.4, 0.1}, 2, 20.0), UsageError);
+}
