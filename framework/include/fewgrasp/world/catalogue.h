@@ -1,5 +1,6 @@
 #pragma once
 /// @file The set of object instances a dataset or world draws from, split into pools.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ std::string toString(Pool pool);
 
 /// One catalogued object.
 struct CatalogueEntry {
-  ObjectModel model;
+  std::shared_ptr<const ObjectModel> model;  ///< shared with the scenes that hold it
   Pool pool = Pool::Train;
 };
 

@@ -1,0 +1,252 @@
+#include "fewgrasp/dataset/check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/progress.h"
+#include "fewgrasp/dataset/dataset.h"
+#include "fewgrasp/pipeline/diagnostics.h"
+#include "format.h"
+#include "yaml_read.h"
+
+namespace fs = std::filesystem;
+
+namespace fewgrasp::dataset {
+
+std::string CheckProblem::format() const {
+  std::string s = file.string();
+  if (line > 0) s += ":" + std::to_string(line);
+  return s + ": " + message;
+}
+
+namespace {
+
+class Checker {
+ public:
+  explicit Checker(CheckReport& r) : r_(r) {}
+  void add(const fs::path& f, const std::string& msg, int line = 0) { r_.problems.push_back({f, line, msg}); }
+  void addAll(const YamlConfig& cfg) {
+    for (const auto& d : cfg.problems()) add(d.file, (d.key.empty() ? "" : d.key + ": ") + d.message, d.line);
+  }
+  // Loads a YAML file, reporting a missing file or a syntax error; nullopt if unusable.
+  std::optional<YamlConfig> load(const fs::path& f) {
+    if (!fs::exists(f)) {
+      add(f, "file is missing");
+      return std::nullopt;
+    }
+    try {
+      return YamlConfig::parse(readTextFile(f), f);
+    } catch (const ValidationError& e) {
+      for (const auto& d : e.diagnostics()) add(d.file, d.message, d.line);
+    } catch (const InputError& e) {
+      add(f, e.what());
+    }
+    return std::nullopt;
+  }
+
+ private:
+  CheckReport& r_;
+};
+
+cv::Mat readImage(Checker& c, const fs::path& f, int type, const char* what, const PinholeIntrinsics& k) {
+  if (!fs::exists(f)) {
+    c.add(f, "file is missing");
+    return {};
+  }
+  cv::Mat m = cv::imread(f.string(), cv::IMREAD_UNCHANGED);
+  if (m.empty()) {
+    c.add(f, "cannot read the image (not a PNG or damaged)");
+    return {};
+  }
+  if (m.type() != type) {
+    c.add(f, std::string("image type has ") + std::to_string(m.channels()) + " channel(s) of OpenCV depth " +
+                 std::to_string(m.depth()) + "; expected " + what);
+    return {};
+  }
+  if (m.cols != k.width || m.rows != k.height) {
+    c.add(f, "image is " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + "; expected the camera's " +
+                 std::to_string(k.width) + "x" + std::to_string(k.height));
+    return {};
+  }
+  return m;
+}
+
+void checkGrasp(Checker& c, const fs::path& f, const std::string& where, const GraspLabel& g, const cv::Mat& inst,
+                int instance, bool on_object) {
+  const int W = inst.cols, H = inst.rows;
+  const auto& p = g.grasp;
+  if (!(p.x >= 0 && p.y >= 0 && p.x <= W - 1 && p.y <= H - 1)) {
+    c.add(f, where + ": grasp at (" + detail::num(p.x, 2) + ", " + detail::num(p.y, 2) + ") is outside the " +
+                 std::to_string(W) + "x" + std::to_string(H) + " image");
+    return;
+  }
+  if (!(p.angle_deg >= 0 && p.angle_deg < 180))
+    c.add(f, where + ": angle " + detail::num(p.angle_deg, 2) + " is out of range; expected [0, 180) degrees");
+  if (!(p.width_px > 0 && p.width_px <= 110))
+    c.add(f, where + ": width " + detail::num(p.width_px, 2) + " px is out of range; expected (0, 110] px (W_max = 96)");
+  if (g.second_point_px) {
+    const auto& q = *g.second_point_px;
+    if (!(q.x() >= 0 && q.y() >= 0 && q.x() <= W - 1 && q.y() <= H - 1))
+      c.add(f, where + ": p2 (" + detail::num(q.x(), 2) + ", " + detail::num(q.y(), 2) + ") is outside the image");
+  }
+  if (on_object && !inst.empty()) {
+    // On the object: the instance map shows it at the grasp pixel or right next to it.
+    bool hit = false;
+    const int u = int(std::lround(p.x)), v = int(std::lround(p.y));
+    for (int dv = -1; dv <= 1 && !hit; ++dv)
+      for (int du = -1; du <= 1 && !hit; ++du) {
+        const int uu = std::clamp(u + du, 0, W - 1), vv = std::clamp(v + dv, 0, H - 1);
+        hit = inst.at<std::uint8_t>(vv, uu) == instance;
+      }
+    if (!hit)
+      c.add(f, where + ": grasp at (" + detail::num(p.x, 2) + ", " + detail::num(p.y, 2) +
+                   ") is off its object (instance " + std::to_string(instance) + " is not there)");
+  }
+}
+
+}  // namespace
+
+CheckReport check(const fs::path& dir, bool progress) {
+  CheckReport report;
+  Checker c(report);
+  if (!fs::is_directory(dir)) {
+    c.add(dir, "not a directory; expected a dataset folder");
+    return report;
+  }
+  DatasetInfo info;
+  std::vector<detail::SplitCount> counts;
+  const fs::path infoFile = dir / detail::kDatasetFile;
+  bool cameraOk = false;
+  if (auto cfg = c.load(infoFile)) {
+    detail::readDatasetInfo(*cfg, info, counts);
+    c.addAll(*cfg);
+    cameraOk = info.camera.intrinsics().width > 0;
+  }
+  std::map<std::string, std::string> pools;  // object id -> pool
+  const fs::path objectsFile = dir / detail::kObjectsFile;
+  if (auto cfg = c.load(objectsFile)) {
+    std::vector<ObjectInfo> objs;
+    detail::readObjects(*cfg, objs);
+    c.addAll(*cfg);
+    for (const auto& o : objs) {
+      if (pools.count(o.id)) c.add(objectsFile, "object id '" + o.id + "' appears twice; expected unique ids");
+      pools[o.id] = o.pool;
+    }
+  }
+  if (!cameraOk) return report;
+
+  // Gather tasks first so that Progress knows the total.
+  struct Pending {
+    Task task;
+  };
+  std::vector<Pending> tasks;
+  for (const auto& sc : counts) {
+    const fs::path splitDir = dir / sc.name;
+    if (!fs::is_directory(splitDir)) {
+      c.add(splitDir, "split folder is missing (listed in dataset.yaml)");
+      continue;
+    }
+    std::vector<fs::path> taskDirs;
+    for (const auto& e : fs::directory_iterator(splitDir)) {
+      if (e.is_directory()) taskDirs.push_back(e.path());
+      else c.add(e.path(), "unexpected file in a split folder; expected task folders only");
+    }
+    std::sort(taskDirs.begin(), taskDirs.end());
+    if (taskDirs.size() != sc.tasks)
+      c.add(infoFile, "splits." + sc.name + ".tasks = " + std::to_string(sc.tasks) + " but the folder holds " +
+                          std::to_string(taskDirs.size()) + " tasks");
+    std::size_t examples = 0;
+    for (const auto& td : taskDirs) {
+      auto cfg = c.load(td / detail::kTaskFile);
+      if (!cfg) continue;
+      Task t;
+      detail::readTask(*cfg, td, sc.name, t);
+      c.addAll(*cfg);
+      const fs::path tf = td / detail::kTaskFile;
+      const std::string wantPool = sc.name == "train" ? "train" : "test";
+      for (int b = 0; b < 2; ++b) {
+        auto it = pools.find(t.targets[b]);
+        if (it == pools.end()) c.add(tf, "targets[" + std::to_string(b) + "].object '" + t.targets[b] + "' is not in objects.yaml");
+        else if (it->second != wantPool)
+          c.add(tf, "targets[" + std::to_string(b) + "].object '" + t.targets[b] + "' is a " + it->second +
+                        " object in split '" + sc.name + "'; expected a " + wantPool + " object");
+      }
+      if (t.targets[0] == t.targets[1]) c.add(tf, "targets: o1 and o2 are the same object '" + t.targets[0] + "'");
+      if (t.support.empty()) c.add(tf, "examples.support is empty; expected at least one support example");
+      std::set<std::string> stems;
+      for (const auto* list : {&t.support, &t.query, &t.training, &t.held_out})
+        for (const auto& e : *list) stems.insert(e.id);
+      examples += t.training.empty() ? stems.size() : t.training.size() + t.held_out.size();
+      tasks.push_back({std::move(t)});
+    }
+    if (examples != sc.examples)
+      c.add(infoFile, "splits." + sc.name + ".examples = " + std::to_string(sc.examples) + " but the tasks list " +
+                          std::to_string(examples));
+  }
+  std::size_t total = 0;
+  for (const auto& p : tasks) {
+    std::set<std::string> s;
+    for (const auto* list : {&p.task.support, &p.task.query, &p.task.training, &p.task.held_out})
+      for (const auto& e : *list) s.insert(e.id);
+    total += s.size();
+  }
+  Progress prog("dataset check", total);
+  std::size_t done = 0;
+  const auto& k = info.camera.intrinsics();
+  for (const auto& p : tasks) {
+    const Task& t = p.task;
+    report.tasks++;
+    std::set<std::string> seen;
+    const std::string wantPool = t.split == "train" ? "train" : "test";
+    for (const auto* list : {&t.support, &t.query, &t.training, &t.held_out}) {
+      for (const auto& e : *list) {
+        if (!seen.insert(e.id).second) continue;
+        report.examples++;
+        cv::Mat rgb = readImage(c, e.rgb, CV_8UC3, "8-bit RGB", k);
+        cv::Mat depth = readImage(c, e.depth, CV_16UC1, "16-bit one channel (mm)", k);
+        cv::Mat inst = readImage(c, e.instances, CV_8UC1, "8-bit one channel", k);
+        if (!depth.empty() && std::size_t(cv::countNonZero(depth)) < depth.total() / 2)
+          c.add(e.depth, "more than half of the pixels have no depth reading (0)");
+        if (auto cfg = c.load(e.label)) {
+          ExampleData d;
+          detail::readLabel(*cfg, d);
+          c.addAll(*cfg);
+          const std::string stem = e.id.substr(e.id.rfind('/') + 1);
+          if (d.id != stem) c.add(e.label, "id: value '" + d.id + "' differs from the file's example id '" + stem + "'");
+          std::set<int> instances;
+          for (std::size_t oi = 0; oi < d.objects.size(); ++oi) {
+            const auto& o = d.objects[oi];
+            const std::string where = "objects[" + std::to_string(oi) + "] (" + o.object_id + ")";
+            if (!instances.insert(o.instance).second) c.add(e.label, where + ": instance " + std::to_string(o.instance) + " used twice");
+            auto it = pools.find(o.object_id);
+            if (it == pools.end()) c.add(e.label, where + ": object is not in objects.yaml");
+            else if (it->second != wantPool)
+              c.add(e.label, where + ": a " + it->second + " object in a " + t.split + " scene; expected only " + wantPool + " objects");
+            if (!inst.empty() && cv::countNonZero(inst == o.instance) == 0)
+              c.add(e.instances, where + ": instance " + std::to_string(o.instance) + " does not appear (empty mask)");
+            if (o.branch >= 0 && o.object_id != t.targets[std::size_t(o.branch)])
+              c.add(e.label, where + ": branch " + std::to_string(o.branch) + " but the task's target is '" + t.targets[std::size_t(o.branch)] + "'");
+            for (std::size_t gi = 0; gi < o.grasps.size(); ++gi)
+              checkGrasp(c, e.label, where + ".grasps[" + std::to_string(gi) + "]", o.grasps[gi], inst, o.instance, false);
+            for (std::size_t gi = 0; gi < o.target_grasps.size(); ++gi)
+              checkGrasp(c, e.label, where + ".target_grasps[" + std::to_string(gi) + "]", o.target_grasps[gi], inst,
+                         o.instance, true);
+          }
+          for (int b = 0; b < 2; ++b)
+            if (!d.target(b)) c.add(e.label, "objects: no object with branch " + std::to_string(b) + "; expected o1 and o2 in every example");
+        }
+        ++done;
+        if (progress) prog.update(done);
+      }
+    }
+  }
+  if (progress) prog.finish();
+  return report;
+}
+
+}  // namespace fewgrasp::dataset

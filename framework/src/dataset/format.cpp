@@ -1,0 +1,324 @@
+#include "format.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "yaml_read.h"
+
+namespace fs = std::filesystem;
+
+namespace fewgrasp::dataset::detail {
+
+std::string rgbName(const std::string& stem) { return stem + "_rgb.png"; }
+std::string depthName(const std::string& stem) { return stem + "_depth.png"; }
+std::string instancesName(const std::string& stem) { return stem + "_instances.png"; }
+std::string labelName(const std::string& stem) { return stem + "_label.yaml"; }
+
+Example exampleFiles(const fs::path& folder, const std::string& split, const std::string& task, const std::string& stem) {
+  Example e;
+  e.id = split + "/" + task + "/" + stem;
+  e.rgb = folder / rgbName(stem);
+  e.depth = folder / depthName(stem);
+  e.instances = folder / instancesName(stem);
+  e.label = folder / labelName(stem);
+  return e;
+}
+
+namespace {
+
+void writeGrasp(std::ostringstream& o, const GraspLabel& g) {
+  o << "      - {point: " << g.point << ", part: " << g.part << ", x: " << num(g.grasp.x, 2) << ", y: " << num(g.grasp.y, 2)
+    << ", angle: " << num(g.grasp.angle_deg, 2) << ", width: " << num(g.grasp.width_px, 2);
+  if (g.second_point_px) o << ", p2: [" << num(g.second_point_px->x(), 2) << ", " << num(g.second_point_px->y(), 2) << "]";
+  o << "}\n";
+}
+
+const std::vector<std::string> kLabelKeys = {"format_version", "id", "clutter", "noise", "objects"};
+const std::vector<std::string> kObjectKeys = {"id", "family", "instance", "branch", "visible_fraction", "grasps",
+                                              "target_grasps"};
+const std::vector<std::string> kGraspKeys = {"point", "part", "x", "y", "angle", "width", "p2"};
+
+bool readGrasps(YamlConfig& cfg, const YAML::Node& obj, const std::string& key, const std::string& path,
+                std::vector<GraspLabel>& out) {
+  if (!isList(cfg, obj, key, path, false)) return true;
+  int i = 0;
+  for (const auto& g : obj[key]) {
+    const std::string gp = path + "." + key + "[" + std::to_string(i++) + "]";
+    if (!isMap(cfg, g, gp)) continue;
+    cfg.checkKeys(g, gp, kGraspKeys);
+    GraspLabel l;
+    l.point = int(readInt(cfg, g, "point", gp).value_or(0));
+    l.part = readString(cfg, g, "part", gp).value_or("");
+    l.grasp.x = readDouble(cfg, g, "x", gp).value_or(0);
+    l.grasp.y = readDouble(cfg, g, "y", gp).value_or(0);
+    l.grasp.angle_deg = readDouble(cfg, g, "angle", gp).value_or(0);
+    l.grasp.width_px = readDouble(cfg, g, "width", gp).value_or(0);
+    l.grasp.score = 1.0;
+    if (auto p2 = readNumbers(cfg, g, "p2", gp, 2, false)) l.second_point_px = Eigen::Vector2d((*p2)[0], (*p2)[1]);
+    out.push_back(l);
+  }
+  return true;
+}
+
+void versionCheck(YamlConfig& cfg, const YAML::Node& root) {
+  if (auto v = readInt(cfg, root, "format_version", "")) {
+    if (*v != kFormatVersion)
+      cfg.problem(root["format_version"], "format_version",
+                  "value " + std::to_string(*v) + " is not supported; expected " + std::to_string(kFormatVersion));
+  }
+}
+
+}  // namespace
+
+std::string labelYaml(const ExampleData& e) {
+  std::ostringstream o;
+  o << "format_version: " << kFormatVersion << "\nid: " << e.id << "\nclutter: " << toString(e.clutter)
+    << "\nnoise: " << (e.noise ? "true" : "false") << "\nobjects:\n";
+  for (const auto& ob : e.objects) {
+    o << "  - id: " << ob.object_id << "\n    family: " << ob.family << "\n    instance: " << ob.instance
+      << "\n    branch: " << ob.branch << "\n    visible_fraction: " << num(ob.visible_fraction, 3) << "\n";
+    o << "    grasps:" << (ob.grasps.empty() ? " []\n" : "\n");
+    for (const auto& g : ob.grasps) writeGrasp(o, g);
+    if (!ob.target_grasps.empty()) {
+      o << "    target_grasps:\n";
+      for (const auto& g : ob.target_grasps) writeGrasp(o, g);
+    }
+  }
+  return o.str();
+}
+
+bool readLabel(YamlConfig& cfg, ExampleData& out) {
+  const std::size_t before = cfg.problems().size();
+  const YAML::Node& root = cfg.root();
+  if (!isMap(cfg, root, "")) return false;
+  cfg.checkKeys(root, "", kLabelKeys);
+  versionCheck(cfg, root);
+  out.id = readString(cfg, root, "id", "").value_or("");
+  if (auto c = readString(cfg, root, "clutter", "")) {
+    if (!parseClutter(*c, out.clutter))
+      cfg.problem(root["clutter"], "clutter", "value '" + *c + "' is not a clutter level; expected N, C or D");
+  }
+  out.noise = readBool(cfg, root, "noise", "").value_or(false);
+  out.objects.clear();
+  if (isList(cfg, root, "objects", "")) {
+    int i = 0;
+    for (const auto& ob : root["objects"]) {
+      const std::string p = "objects[" + std::to_string(i++) + "]";
+      if (!isMap(cfg, ob, p)) continue;
+      cfg.checkKeys(ob, p, kObjectKeys);
+      ObjectLabel l;
+      l.object_id = readString(cfg, ob, "id", p).value_or("");
+      l.family = readString(cfg, ob, "family", p).value_or("");
+      l.instance = int(readInt(cfg, ob, "instance", p).value_or(0));
+      if (l.instance < 1 || l.instance > 255)
+        cfg.problem(ob["instance"], p + ".instance", "value " + std::to_string(l.instance) + " is out of range; expected 1..255");
+      l.branch = int(readInt(cfg, ob, "branch", p).value_or(-1));
+      if (l.branch < -1 || l.branch > 1)
+        cfg.problem(ob["branch"], p + ".branch", "value " + std::to_string(l.branch) + " is out of range; expected -1, 0 or 1");
+      l.visible_fraction = readDouble(cfg, ob, "visible_fraction", p, false).value_or(1.0);
+      readGrasps(cfg, ob, "grasps", p, l.grasps);
+      readGrasps(cfg, ob, "target_grasps", p, l.target_grasps);
+      if (l.branch >= 0 && l.target_grasps.empty())
+        cfg.problem(ob, p + ".target_grasps", "target (branch " + std::to_string(l.branch) + ") without target_grasps; expected at least one");
+      out.objects.push_back(std::move(l));
+    }
+  }
+  return cfg.problems().size() == before;
+}
+
+std::string taskYaml(const Task& t, const std::vector<std::string>& support, const std::vector<std::string>& query,
+                     const std::vector<std::string>& training, const std::vector<std::string>& held_out) {
+  std::ostringstream o;
+  auto list = [&](const char* key, const std::vector<std::string>& v) {
+    o << "  " << key << ": [";
+    for (std::size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
+    o << "]\n";
+  };
+  o << "format_version: " << kFormatVersion << "\nid: " << t.id << "\nsplit: " << t.split << "\ntargets:\n";
+  for (int b = 0; b < 2; ++b)
+    o << "  - {branch: " << b << ", object: " << t.targets[b] << ", point: " << t.target_points[b] << "}\n";
+  o << "clutter: " << toString(t.clutter) << "\nnoise: " << (t.noise ? "true" : "false") << "\nsupport_distractors: [";
+  for (std::size_t i = 0; i < t.support_distractors.size(); ++i) o << (i ? ", " : "") << t.support_distractors[i];
+  o << "]\nexamples:\n";
+  list("support", support);
+  list("query", query);
+  if (!training.empty() || !held_out.empty()) {
+    list("training", training);
+    list("held_out", held_out);
+  }
+  return o.str();
+}
+
+bool readTask(YamlConfig& cfg, const fs::path& folder, const std::string& split, Task& out) {
+  const std::size_t before = cfg.problems().size();
+  const YAML::Node& root = cfg.root();
+  if (!isMap(cfg, root, "")) return false;
+  cfg.checkKeys(root, "", {"format_version", "id", "split", "targets", "clutter", "noise", "support_distractors", "examples"});
+  versionCheck(cfg, root);
+  out.id = readString(cfg, root, "id", "").value_or("");
+  out.split = split;
+  if (auto s = readString(cfg, root, "split", "")) {
+    if (*s != split)
+      cfg.problem(root["split"], "split", "value '" + *s + "' but the task lies in split folder '" + split + "'; expected '" + split + "'");
+  }
+  if (out.id != folder.filename().string())
+    cfg.problem(root["id"], "id", "value '" + out.id + "' differs from the folder name '" + folder.filename().string() + "'");
+  if (isList(cfg, root, "targets", "")) {
+    const YAML::Node t = root["targets"];
+    if (t.size() != 2) cfg.problem(t, "targets", "has " + std::to_string(t.size()) + " entries; expected 2 (o1, o2)");
+    for (std::size_t i = 0; i < t.size() && i < 2; ++i) {
+      const std::string p = "targets[" + std::to_string(i) + "]";
+      if (!isMap(cfg, t[i], p)) continue;
+      cfg.checkKeys(t[i], p, {"branch", "object", "point"});
+      const auto b = readInt(cfg, t[i], "branch", p);
+      if (b && *b != long(i)) cfg.problem(t[i]["branch"], p + ".branch", "value " + std::to_string(*b) + "; expected " + std::to_string(i));
+      out.targets[i] = readString(cfg, t[i], "object", p).value_or("");
+      out.target_points[i] = int(readInt(cfg, t[i], "point", p).value_or(0));
+    }
+  }
+  if (auto c = readString(cfg, root, "clutter", "")) {
+    if (!parseClutter(*c, out.clutter))
+      cfg.problem(root["clutter"], "clutter", "value '" + *c + "' is not a clutter level; expected N, C or D");
+  }
+  out.noise = readBool(cfg, root, "noise", "").value_or(false);
+  out.support_distractors = readStrings(cfg, root, "support_distractors", "", false);
+  const YAML::Node ex = root["examples"];
+  if (!ex || !isMap(cfg, ex, "examples")) {
+    if (!ex) cfg.problem(root, "examples", "missing key 'examples'; expected a map with support, query, training, held_out");
+  } else {
+    cfg.checkKeys(ex, "examples", {"support", "query", "training", "held_out"});
+    auto fill = [&](const char* key, std::vector<Example>& dst, bool required) {
+      for (const auto& stem : readStrings(cfg, ex, key, "examples", required))
+        dst.push_back(exampleFiles(folder, split, out.id, stem));
+    };
+    fill("support", out.support, true);
+    fill("query", out.query, true);
+    fill("training", out.training, false);
+    fill("held_out", out.held_out, false);
+  }
+  return cfg.problems().size() == before;
+}
+
+std::string datasetYaml(const DatasetInfo& info, const std::vector<SplitCount>& splits) {
+  std::ostringstream o;
+  const auto& k = info.camera.intrinsics();
+  const auto& T = info.camera.robotFromCamera().matrix();
+  o << "format_version: " << kFormatVersion << "\nname: " << info.name << "\ngenerator: " << info.generator
+    << "\nseed: " << info.seed << "\ndepth_unit_m: 0.001\ncamera:\n  width: " << k.width << "\n  height: " << k.height
+    << "\n  fx: " << num(k.fx, 4) << "\n  fy: " << num(k.fy, 4) << "\n  cx: " << num(k.cx, 4) << "\n  cy: " << num(k.cy, 4)
+    << "\n  robot_from_camera:\n";
+  for (int r = 0; r < 3; ++r)
+    o << "    - [" << num(T(r, 0), 6) << ", " << num(T(r, 1), 6) << ", " << num(T(r, 2), 6) << ", " << num(T(r, 3), 6) << "]\n";
+  o << "splits:\n";
+  for (const auto& s : splits) o << "  " << s.name << ": {tasks: " << s.tasks << ", examples: " << s.examples << "}\n";
+  return o.str();
+}
+
+bool readDatasetInfo(YamlConfig& cfg, DatasetInfo& out, std::vector<SplitCount>& splits) {
+  const std::size_t before = cfg.problems().size();
+  const YAML::Node& root = cfg.root();
+  if (!isMap(cfg, root, "")) return false;
+  cfg.checkKeys(root, "", {"format_version", "name", "generator", "seed", "depth_unit_m", "camera", "splits"});
+  versionCheck(cfg, root);
+  out.name = readString(cfg, root, "name", "").value_or("");
+  out.generator = readString(cfg, root, "generator", "", false).value_or("");
+  out.seed = std::uint64_t(readInt(cfg, root, "seed", "", false).value_or(0));
+  if (auto d = readDouble(cfg, root, "depth_unit_m", "")) {
+    if (std::abs(*d - kDepthUnitM) > 1e-12)
+      cfg.problem(root["depth_unit_m"], "depth_unit_m", "value " + num(*d, 6) + " is not supported; expected 0.001 (millimetres)");
+  }
+  const YAML::Node cam = root["camera"];
+  if (!cam) cfg.problem(root, "camera", "missing key 'camera'; expected intrinsics and robot_from_camera");
+  else if (isMap(cfg, cam, "camera")) {
+    cfg.checkKeys(cam, "camera", {"width", "height", "fx", "fy", "cx", "cy", "robot_from_camera"});
+    PinholeIntrinsics k;
+    k.width = int(readInt(cfg, cam, "width", "camera").value_or(0));
+    k.height = int(readInt(cfg, cam, "height", "camera").value_or(0));
+    k.fx = readDouble(cfg, cam, "fx", "camera").value_or(0);
+    k.fy = readDouble(cfg, cam, "fy", "camera").value_or(0);
+    k.cx = readDouble(cfg, cam, "cx", "camera").value_or(0);
+    k.cy = readDouble(cfg, cam, "cy", "camera").value_or(0);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    if (isList(cfg, cam, "robot_from_camera", "camera")) {
+      const YAML::Node rows = cam["robot_from_camera"];
+      if (rows.size() != 3) cfg.problem(rows, "camera.robot_from_camera", "has " + std::to_string(rows.size()) + " rows; expected 3 rows of 4 numbers");
+      for (std::size_t r = 0; r < rows.size() && r < 3; ++r) {
+        YAML::Node holder;
+        holder["row"] = rows[r];
+        if (auto v = readNumbers(cfg, holder, "row", "camera.robot_from_camera[" + std::to_string(r) + "]", 4))
+          for (int c = 0; c < 4; ++c) T.matrix()(int(r), c) = (*v)[std::size_t(c)];
+      }
+    }
+    try {
+      out.camera = CameraModel(k, T);
+    } catch (const InputError& e) {
+      cfg.problem(cam, "camera", e.what());
+    }
+  }
+  splits.clear();
+  if (isMap(cfg, root["splits"], "splits")) {
+    cfg.checkKeys(root["splits"], "splits", {"train", "test1", "test2", "noise"});
+    for (const auto& kv : root["splits"]) {
+      SplitCount s;
+      s.name = kv.first.Scalar();
+      const std::string p = "splits." + s.name;
+      if (!isMap(cfg, kv.second, p)) continue;
+      s.tasks = std::size_t(readInt(cfg, kv.second, "tasks", p).value_or(0));
+      s.examples = std::size_t(readInt(cfg, kv.second, "examples", p).value_or(0));
+      splits.push_back(s);
+    }
+  }
+  return cfg.problems().size() == before;
+}
+
+std::string objectsYaml(const world::Catalogue& catalogue) {
+  std::ostringstream o;
+  o << "format_version: " << kFormatVersion << "\nobjects:\n";
+  for (const auto& e : catalogue.entries()) {
+    const auto& m = *e.model;
+    o << "  - id: " << m.id << "\n    family: " << m.family << "\n    pool: " << world::toString(e.pool)
+      << "\n    mass_kg: " << num(m.mass(), 4) << "\n    height_m: " << num(m.height(), 4) << "\n    parts:\n";
+    for (const auto& p : m.parts)
+      o << "      - {name: " << p.name << ", profile: "
+        << (p.profile.kind == world::ProfileKind::Prism ? "prism" : p.profile.kind == world::ProfileKind::Dome ? "dome" : "cylinder_x")
+        << ", height_m: " << num(p.profile.height_m, 4) << ", density: " << num(p.density_kg_m3, 1)
+        << ", friction: " << num(p.friction, 2) << ", fragile: " << (p.fragile ? "true" : "false")
+        << ", texture: " << world::toString(p.appearance.texture) << "}\n";
+    o << "    points:\n";
+    for (const auto& d : m.points) {
+      o << "      - {part: " << d.part << ", x_m: " << num(d.position.x(), 4) << ", y_m: " << num(d.position.y(), 4)
+        << ", closing_deg: " << num(d.closing_angle_rad * 180 / M_PI, 2) << ", width_m: " << num(d.width_m, 4)
+        << ", any_angle: " << (d.any_angle ? "true" : "false");
+      if (d.second_point) o << ", p2_m: [" << num(d.second_point->x(), 4) << ", " << num(d.second_point->y(), 4) << "]";
+      o << ", why: \"" << d.why << "\"}\n";
+    }
+  }
+  return o.str();
+}
+
+bool readObjects(YamlConfig& cfg, std::vector<ObjectInfo>& out) {
+  const std::size_t before = cfg.problems().size();
+  const YAML::Node& root = cfg.root();
+  if (!isMap(cfg, root, "")) return false;
+  cfg.checkKeys(root, "", {"format_version", "objects"});
+  versionCheck(cfg, root);
+  out.clear();
+  if (isList(cfg, root, "objects", "")) {
+    int i = 0;
+    for (const auto& ob : root["objects"]) {
+      const std::string p = "objects[" + std::to_string(i++) + "]";
+      if (!isMap(cfg, ob, p)) continue;
+      cfg.checkKeys(ob, p, {"id", "family", "pool", "mass_kg", "height_m", "parts", "points"});
+      ObjectInfo info;
+      info.id = readString(cfg, ob, "id", p).value_or("");
+      info.family = readString(cfg, ob, "family", p).value_or("");
+      info.pool = readString(cfg, ob, "pool", p).value_or("");
+      if (info.pool != "train" && info.pool != "test")
+        cfg.problem(ob["pool"], p + ".pool", "value '" + info.pool + "' is not a pool; expected train or test");
+      out.push_back(info);
+    }
+  }
+  return cfg.problems().size() == before;
+}
+
+}  // namespace fewgrasp::dataset::detail

@@ -1,0 +1,73 @@
+#include "fewgrasp/world/labels.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fewgrasp/core/error.h"
+
+namespace fewgrasp::world {
+namespace {
+
+// Height above the object's base of its highest surface at object-frame point q (0 if none).
+double topOfObject(const ObjectModel& m, const Eigen::Vector2d& q) {
+  double h = 0;
+  for (const auto& p : m.parts)
+    if (auto t = p.topAt(q)) h = std::max(h, *t);
+  return h;
+}
+
+}  // namespace
+
+std::vector<ImageGrasp> pointGrasps(const Scene& scene, std::size_t index, int point, const CameraModel& camera) {
+  if (index >= scene.objects.size())
+    throw UsageError("pointGrasps: object index " + std::to_string(index) + " but the scene has " +
+                     std::to_string(scene.objects.size()) + " objects");
+  const PlacedObject& o = scene.objects[index];
+  const ObjectModel& m = *o.model;
+  if (point < 0 || point >= int(m.points.size()))
+    throw UsageError("pointGrasps: object '" + m.id + "' has " + std::to_string(m.points.size()) +
+                     " designated points; asked for " + std::to_string(point));
+  const DesignatedPoint& dp = m.points[std::size_t(point)];
+  const Part& part = m.parts[std::size_t(m.partIndex(dp.part))];
+  const double top = part.topAt(dp.position).value_or(part.profile.bottom_m + part.profile.height_m);
+  const Eigen::Vector3d P = o.pose.toRobot(dp.position, top);
+  const Eigen::Vector2d px = camera.robotToPixel(P);
+  const Eigen::Vector2d dir = o.pose.direction(dp.closing_angle_rad);
+  const Eigen::Vector2d px2 = camera.robotToPixel(P + 0.01 * Eigen::Vector3d(dir.x(), dir.y(), 0));
+  const double objectAngle = wrapGraspAngleDeg(std::atan2(-(px2.y() - px.y()), px2.x() - px.x()) * 180.0 / M_PI);
+
+  ImageGrasp g;
+  g.grasp.x = px.x();
+  g.grasp.y = px.y();
+  g.grasp.width_px = camera.metresToPixels(dp.width_m, camera.depthOf(P));
+  g.grasp.score = 1.0;
+  g.part = dp.part;
+  g.point = point;
+  if (dp.second_point) {
+    const double top2 = topOfObject(m, *dp.second_point);
+    g.second_point_px = camera.robotToPixel(o.pose.toRobot(*dp.second_point, top2));
+  }
+  std::vector<ImageGrasp> out;
+  if (!dp.any_angle) {
+    g.grasp.angle_deg = objectAngle;
+    out.push_back(g);
+  } else {
+    for (int i = 0; i < 6; ++i) {
+      g.grasp.angle_deg = wrapGraspAngleDeg(kAnyAngleDemoDeg + 30.0 * i);
+      out.push_back(g);
+    }
+  }
+  return out;
+}
+
+std::vector<ImageGrasp> objectGrasps(const Scene& scene, std::size_t index, const CameraModel& camera) {
+  std::vector<ImageGrasp> out;
+  if (index >= scene.objects.size()) return pointGrasps(scene, index, 0, camera);  // throws
+  for (int i = 0; i < int(scene.objects[index].model->points.size()); ++i) {
+    auto g = pointGrasps(scene, index, i, camera);
+    out.insert(out.end(), g.begin(), g.end());
+  }
+  return out;
+}
+
+}  // namespace fewgrasp::world
