@@ -41,7 +41,7 @@ obstacles:
   - {name: camera_body, centre: [0.45, 0.0, 0.625], size: [0.06, 0.12, 0.05]}
 
 collision:
-  # Adjacent links, and pairs that never collide within the joint limits (see docs/planning.md).
+  # Adjacent links only (their primitives overlap at the joints); every other pair is checked.
   disabled_pairs:
     - [base_link, shoulder_link]
     - [shoulder_link, upper_arm_link]

@@ -1,0 +1,1 @@
+fewgrasp_add_test(test_collision SOURCES collision_world_test.cpp heightmap_test.cpp fcl_pairs_test.cpp)

@@ -1,0 +1,1 @@
+fewgrasp_add_test(test_robot SOURCES kinematics_test.cpp robot_model_test.cpp robot_config_test.cpp)
