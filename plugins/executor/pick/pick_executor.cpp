@@ -1,0 +1,215 @@
+#include "pick_executor.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/execution/container_locator.h"
+#include "fewgrasp/execution/episode.h"
+#include "fewgrasp/execution/frames.h"
+#include "fewgrasp/execution/placement.h"
+#include "fewgrasp/execution/simulated_arm.h"
+
+namespace fewgrasp::pick {
+
+using namespace fewgrasp::execution;
+
+plugin::ParamSchema PickExecutor::schema() {
+  plugin::ParamSchema s;
+  s.integer("shots", 5, "support examples used for fast adaptation").range(1, 50);
+  s.flag("adapt", true, "adapt on the support set; false: use the policy as it is (meta-policy, indiscriminate)");
+  s.integer("branch", 0, "policy branch of the objects to pick (0 = o1)").range(0, 15);
+  s.number("threshold", 0.8, "confidence a grasp needs to be executed (the paper: 0.8)").range(0.0, 1.0);
+  s.text("targets", std::string("instance"),
+         "which lifted objects count as correct: the task's o1 instance, any of its family, or any object")
+      .oneOf({"instance", "family", "any"});
+  s.text("place", std::string("container"),
+         "where lifted objects go: into the container found by container_branch, or into the bin at bin_xy")
+      .oneOf({"container", "bin"});
+  s.integer("container_branch", 1, "policy branch that finds the container (o2)").range(0, 15);
+  s.numbers("bin_xy", std::vector<double>{0.45, -0.40}, "robot-frame x, y of the bin beside the table (m)");
+  s.integer("max_attempts", 10, "grasps tried per episode at most (executed or refused by the planner)").range(1, 1000);
+  s.integer("max_failures", 3, "consecutive failed grasps after which the episode stops").range(1, 1000);
+  s.number("exclusion_px", 24.0, "after a failed grasp, skip candidates this close to it while the scene is unchanged")
+      .atLeast(0.0);
+  s.integer("frames", 6, "PNG frames written per episode at most (0 = none)").range(0, 1000);
+  s.number("grip_force_n", 60.0, "squeezing force of each finger pad (N)").range(1.0, 1000.0);
+  s.number("finger_depth_m", 0.03, "finger tips go at most this far below the surface at the grasp point").range(0.0, 0.1);
+  s.number("opening_margin_m", 0.01, "open this much wider than the decoded width").range(0.0, 0.05);
+  return s;
+}
+
+PickExecutor::PickExecutor(const plugin::Params& p)
+    : shots_(p.get<int>("shots")), branch_(p.get<int>("branch")), container_branch_(p.get<int>("container_branch")),
+      max_attempts_(p.get<int>("max_attempts")), max_failures_(p.get<int>("max_failures")),
+      frames_(p.get<int>("frames")), adapt_(p.get<bool>("adapt")), threshold_(p.get<double>("threshold")),
+      exclusion_px_(p.get<double>("exclusion_px")) {
+  const std::string place = p.get<std::string>("place"), targets = p.get<std::string>("targets");
+  place_ = place == "bin" ? PlaceMode::Bin : PlaceMode::Container;
+  rule_ = targets == "any" ? TargetRule::Any : targets == "family" ? TargetRule::Family : TargetRule::Instance;
+  const auto bin = p.get<std::vector<double>>("bin_xy");
+  if (bin.size() != 2)
+    throw InputError(fmt::format("pick: bin_xy has {} values; expected 2 (x, y in metres)", bin.size()));
+  bin_xy_ = {bin[0], bin[1]};
+  if (place_ == PlaceMode::Container && container_branch_ == branch_)
+    throw InputError(fmt::format("pick: container_branch = branch = {}; the container needs its own branch", branch_));
+  gripper_.grip_force_n = p.get<double>("grip_force_n");
+  command_.finger_depth_m = p.get<double>("finger_depth_m");
+  command_.opening_margin_m = p.get<double>("opening_margin_m");
+}
+
+EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
+  world::SyntheticEnvironment& w = syntheticWorld(ctx.environment, "pick");
+  if (!adapt_) ctx.policy.reset();
+  else if (ctx.policy.info().needs_support) ctx.policy.adapt(w.support(shots_));
+
+  const std::string o1_id = w.targetIds()[0];
+  const std::string container_id = place_ == PlaceMode::Container ? w.targetIds()[std::size_t(container_branch_ > 1 ? 1 : container_branch_)] : "";
+  std::string o1_family;
+  if (const int i = w.scene().find(o1_id); i >= 0) o1_family = w.scene().objects[std::size_t(i)].model->family;
+  auto isTarget = [&](const world::ObjectModel& m) {
+    if (m.id == container_id) return false;
+    switch (rule_) {
+      case TargetRule::Instance: return m.id == o1_id;
+      case TargetRule::Family: return !o1_family.empty() && m.family == o1_family;
+      case TargetRule::Any: return true;
+    }
+    return false;
+  };
+  int targets = 0;
+  for (const auto& o : w.scene().objects) targets += isTarget(*o.model) ? 1 : 0;
+
+  SimulatedArm arm(gripper_);
+  std::vector<Eigen::Vector2d> failed_px;
+  std::set<std::string> picked_ids, placed_ids;
+  std::map<std::string, int> outcomes;
+  int tries = 0, attempts = 0, true_picks = 0, false_picks = 0, repicks = 0, plan_failures = 0, in_row = 0, frames = 0;
+  std::string stop = "attempt limit reached";
+  std::vector<std::string> frame_paths;
+  auto frame = [&](const RgbdImage& view, const DecodedGrasp& g, const cv::Scalar& colour, const std::string& what) {
+    if (frames >= frames_) return;
+    cv::Mat pic = view.rgb.clone();
+    drawGrasp(pic, g.pixel, colour, fmt::format("{:.2f}", g.pixel.score));
+    drawCaption(pic, fmt::format("episode {} attempt {}: {}", ctx.episode_index, tries, what));
+    frame_paths.push_back(ctx.report.addFigure(fmt::format("pick_e{:03d}_{:02d}", ctx.episode_index, frames++), pic).string());
+  };
+
+  while (tries < max_attempts_) {
+    const Perception per = perceive(w, ctx.policy, ctx.decoder);
+    const DecodedGrasp* g = bestGrasp(per.grasps, branch_, threshold_, failed_px, exclusion_px_);
+    if (!g) { stop = fmt::format("no grasp at or above the threshold {:.2f}", threshold_); break; }
+    ++tries;
+    const Eigen::Vector2d g_px(g->pixel.x, g->pixel.y);
+    const auto cmd = graspCommand(*g, per.view, gripper_, command_);
+    if (!cmd) { failed_px.push_back(g_px); ++outcomes["no_depth"]; continue; }
+
+    // Where the object will go: the container's inside seen in this view, or the bin.
+    Eigen::Vector2d place_xy = bin_xy_;
+    double place_yaw = cmd->yaw_rad;
+    if (place_ == PlaceMode::Container) {
+      const DecodedGrasp* c = bestGrasp(per.grasps, container_branch_, threshold_);
+      if (!c) { stop = "no container grasp at or above the threshold"; --tries; break; }
+      std::optional<ContainerInterior> inside;
+      if (c->second_point_px) {
+        const float d = per.view.depthAt(c->second_point_px->x(), c->second_point_px->y());
+        if (d > 0) {
+          ContainerInterior ci;
+          ci.centre = per.view.camera.pixelToRobot(c->second_point_px->x(), c->second_point_px->y(), d);
+          ci.across_yaw_rad = c->robot.yaw_rad;
+          inside = ci;
+        }
+      } else {
+        inside = locateContainerInterior(per.view, c->pixel);
+      }
+      if (!inside) { stop = "the container branch's grasp shows no container interior"; --tries; break; }
+      place_xy = inside->centre.head<2>();
+      // Close along the box's across direction, so an object held across its length lies
+      // along the box; of the two equivalent yaws take the one nearer the grasp's.
+      const double a = inside->across_yaw_rad;
+      place_yaw = std::abs(std::remainder(a - cmd->yaw_rad, 2 * M_PI)) <= M_PI / 2 ? a : a + M_PI;
+    }
+
+    if (const auto plan = planPick(ctx.planner, *cmd, per.view, Eigen::Vector3d(place_xy.x(), place_xy.y(), 0.15),
+                                   ctx.seed * 1000 + std::uint64_t(tries));
+        plan && !plan->ok()) {
+      ++plan_failures;
+      failed_px.push_back(g_px);
+      const std::string why = fmt::format("plan failed ({}{}): {}", planning::toString(plan->status),
+                                          plan->failed_leg.empty() ? "" : ", leg " + plan->failed_leg, plan->reason);
+      ++outcomes["plan_" + planning::toString(plan->status)];
+      frame(per.view, *g, kColourFailure, why);
+      stop = why;
+      if (++in_row >= max_failures_) break;
+      continue;
+    }
+
+    ++attempts;
+    const GraspOutcome out = arm.grasp(w.scene(), *cmd);
+    ++outcomes[toString(out.status)];
+    if (!out.held()) {
+      failed_px.push_back(g_px);
+      frame(per.view, *g, kColourFailure, toString(out.status) + ": " + out.reason);
+      stop = "last grasp: " + out.reason;
+      if (++in_row >= max_failures_) { stop = fmt::format("{} failed grasps in a row; {}", in_row, stop); break; }
+      continue;
+    }
+    in_row = 0;
+    failed_px.clear();  // the scene changed: earlier failures may now succeed
+    const auto model = arm.held().model;
+    const bool correct = isTarget(*model);
+    if (correct && picked_ids.count(model->id)) ++repicks;
+    else if (correct) { ++true_picks; picked_ids.insert(model->id); }
+    else ++false_picks;
+    const PlaceResult placed = arm.place(w.scene(), place_xy, place_yaw);
+    bool placed_ok = true;
+    std::string where = "into the bin";
+    if (place_ == PlaceMode::Container) {
+      const int ci = w.scene().find(container_id);
+      const Containment c = ci < 0 ? Containment::Outside : containment(w.scene(), std::size_t(ci), placed.index);
+      placed_ok = c == Containment::Inside;
+      where = fmt::format("placed {} {}", toString(c), container_id);
+    }
+    if (correct && placed_ok) placed_ids.insert(model->id);
+    frame(per.view, *g, correct ? kColourSuccess : kColourTarget,
+          fmt::format("{} {} ({}), {}", correct ? "picked" : "WRONG object", model->id, out.part, where));
+    stop = "attempt limit reached";
+  }
+  if (frames_ > 0) {
+    cv::Mat end = w.observe().rgb.clone();
+    drawCaption(end, fmt::format("episode {} end: {}", ctx.episode_index, stop));
+    frame_paths.push_back(ctx.report.addFigure(fmt::format("pick_e{:03d}_end", ctx.episode_index), end).string());
+  }
+
+  total_true_ += true_picks;
+  total_false_ += false_picks;
+  total_targets_ += targets;
+  total_placed_ += double(placed_ids.size());
+  const double precision = total_true_ + total_false_ > 0 ? total_true_ / (total_true_ + total_false_) : 0.0;
+  const double recall = total_targets_ > 0 ? total_true_ / total_targets_ : 0.0;
+  spdlog::info("pick: so far precision {:.1f}% ({}/{} picks of targets), recall {:.1f}% ({}/{} targets picked), "
+               "{} placed; frames: {}",
+               100 * precision, total_true_, total_true_ + total_false_, 100 * recall, total_true_, total_targets_,
+               total_placed_, frame_paths.empty() ? std::string("none") : frame_paths.back());
+  writeTextAtomically(ctx.report.outputDir() / "precision_recall.csv",
+                      fmt::format("episodes,true_picks,false_picks,targets,placed,precision,recall\n{},{},{},{},{},{:.4f},{:.4f}\n",
+                                  ctx.episode_index + 1, total_true_, total_false_, total_targets_, total_placed_,
+                                  precision, recall));
+
+  EpisodeResult r;
+  r.success = targets > 0 && int(placed_ids.size()) == targets && false_picks == 0;
+  r.metrics = {{"targets", double(targets)},       {"attempts", double(attempts)},
+               {"true_picks", double(true_picks)}, {"false_picks", double(false_picks)},
+               {"placed", double(placed_ids.size())}, {"repicks", double(repicks)},
+               {"plan_failures", double(plan_failures)}};
+  for (const auto& [k, v] : outcomes) r.metrics.emplace_back("grasp_" + k, double(v));
+  r.message = fmt::format("{}/{} targets picked, {} placed, {} wrong, {} attempts; stopped: {}", true_picks, targets,
+                          placed_ids.size(), false_picks, attempts, stop);
+  return r;
+}
+
+}  // namespace fewgrasp::pick

@@ -1,0 +1,47 @@
+#pragma once
+/// @file `pick`: instance pick and place in a synthetic world (paper §IV-C, §IV-D, Table III).
+#include <string>
+
+#include "fewgrasp/execution/grasp_command.h"
+#include "fewgrasp/execution/gripper.h"
+#include "fewgrasp/executor/executor.h"
+
+namespace fewgrasp::pick {
+
+/// Where picked objects go.
+enum class PlaceMode {
+  Container,  ///< into the container the o2 branch finds (pick and place 1)
+  Bin,        ///< into the bin beside the table at place_xy (clearing, indiscriminate grasping)
+};
+
+/// Which lifted objects count as correct picks.
+enum class TargetRule {
+  Instance,  ///< the task's o1 object only
+  Family,    ///< any object of o1's family (several instances of a kind of target)
+  Any,       ///< every object (indiscriminate grasping)
+};
+
+/// Adapts on the support set, then repeatedly: observe, decode, take the most confident o1
+/// grasp at or above the threshold, plan (when a planner is given), execute it with the grasp
+/// outcome model, place what was lifted and look again, until no grasp reaches the threshold,
+/// the table holds no target or the attempts run out. Counts precision and recall.
+class PickExecutor : public Executor {
+ public:
+  explicit PickExecutor(const plugin::Params& params);
+  static plugin::ParamSchema schema();
+  EpisodeResult run(ExecutionContext& context) override;
+
+ private:
+  int shots_, branch_, container_branch_, max_attempts_, max_failures_, frames_;
+  bool adapt_;
+  double threshold_, exclusion_px_;
+  PlaceMode place_;
+  TargetRule rule_;
+  Eigen::Vector2d bin_xy_;
+  execution::GripperModel gripper_;
+  execution::CommandOptions command_;
+  // Totals over the episodes of a run, for the running precision and recall.
+  double total_true_ = 0, total_false_ = 0, total_targets_ = 0, total_placed_ = 0;
+};
+
+}  // namespace fewgrasp::pick
