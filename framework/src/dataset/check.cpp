@@ -77,7 +77,7 @@ cv::Mat readImage(Checker& c, const fs::path& f, int type, const char* what, con
 }
 
 void checkGrasp(Checker& c, const fs::path& f, const std::string& where, const GraspLabel& g, const cv::Mat& inst,
-                int instance, bool on_object) {
+                int instance, bool on_object, const CameraModel* camera, const cv::Mat& depth) {
   const int W = inst.cols, H = inst.rows;
   const auto& p = g.grasp;
   if (!(p.x >= 0 && p.y >= 0 && p.x <= W - 1 && p.y <= H - 1)) {
@@ -87,8 +87,18 @@ void checkGrasp(Checker& c, const fs::path& f, const std::string& where, const G
   }
   if (!(p.angle_deg >= 0 && p.angle_deg < 180))
     c.add(f, where + ": angle " + detail::num(p.angle_deg, 2) + " is out of range; expected [0, 180) degrees");
-  if (!(p.width_px > 0 && p.width_px <= 110))
-    c.add(f, where + ": width " + detail::num(p.width_px, 2) + " px is out of range; expected (0, 110] px (W_max = 96)");
+  if (!(p.width_px > 0 && p.width_px <= 200))
+    c.add(f, where + ": width " + detail::num(p.width_px, 2) + " px is out of range; expected (0, 200] px");
+  else if (camera && !depth.empty()) {
+    // The opening must fit the gripper's 85 mm stroke at the depth where the grasp is.
+    const float z = depth.at<std::uint16_t>(int(std::lround(p.y)), int(std::lround(p.x))) * float(detail::kDepthUnitM);
+    if (z > 0) {
+      const double w_m = camera->pixelsToMetres(p.width_px, z);
+      if (w_m > 0.0875)
+        c.add(f, where + ": width " + detail::num(p.width_px, 2) + " px is " + detail::num(w_m * 1000, 1) +
+                     " mm at depth " + detail::num(z, 3) + " m; expected at most 85 mm (the gripper stroke)");
+    }
+  }
   if (g.second_point_px) {
     const auto& q = *g.second_point_px;
     if (!(q.x() >= 0 && q.y() >= 0 && q.x() <= W - 1 && q.y() <= H - 1))
@@ -232,10 +242,10 @@ CheckReport check(const fs::path& dir, bool progress) {
             if (o.branch >= 0 && o.object_id != t.targets[std::size_t(o.branch)])
               c.add(e.label, where + ": branch " + std::to_string(o.branch) + " but the task's target is '" + t.targets[std::size_t(o.branch)] + "'");
             for (std::size_t gi = 0; gi < o.grasps.size(); ++gi)
-              checkGrasp(c, e.label, where + ".grasps[" + std::to_string(gi) + "]", o.grasps[gi], inst, o.instance, false);
+              checkGrasp(c, e.label, where + ".grasps[" + std::to_string(gi) + "]", o.grasps[gi], inst, o.instance, false, &info.camera, depth);
             for (std::size_t gi = 0; gi < o.target_grasps.size(); ++gi)
               checkGrasp(c, e.label, where + ".target_grasps[" + std::to_string(gi) + "]", o.target_grasps[gi], inst,
-                         o.instance, true);
+                         o.instance, true, &info.camera, depth);
           }
           for (int b = 0; b < 2; ++b)
             if (!d.target(b)) c.add(e.label, "objects: no object with branch " + std::to_string(b) + "; expected o1 and o2 in every example");

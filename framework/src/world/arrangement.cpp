@@ -39,7 +39,6 @@ std::array<int, 2> ArrangementOptions::distractors(Clutter c) const {
 namespace {
 
 constexpr double kCell = 0.002;  // occupancy grid resolution (m)
-constexpr uchar kOccupied = 1, kTargetZone = 2;
 
 // The table region seen by the camera, as an axis-aligned box in the robot frame.
 struct TableBox {
@@ -61,75 +60,119 @@ TableBox visibleTable(const CameraModel& cam) {
   return b;
 }
 
+// Occupancy of the visible table at kCell resolution. Gaps are tested with a distance
+// transform of the occupied cells (exact and cheap) instead of dilating every candidate.
 class Grid {
  public:
   explicit Grid(const TableBox& b)
       : box_(b), cols_(int(std::ceil((b.y1 - b.y0) / kCell))), rows_(int(std::ceil((b.x1 - b.x0) / kCell))),
-        occ_(rows_, cols_, CV_8UC1, cv::Scalar(0)), height_(rows_, cols_, CV_32FC1, cv::Scalar(0)) {}
+        occ_(rows_, cols_, CV_8UC1, cv::Scalar(0)), zone_(rows_, cols_, CV_8UC1, cv::Scalar(0)),
+        height_(rows_, cols_, CV_32FC1, cv::Scalar(0)), dist_(rows_, cols_, CV_32FC1, cv::Scalar(1e6)) {}
 
+  // Fixed-point (3 fractional bits) grid coordinates: column from y, row from x.
   cv::Point cell(const Eigen::Vector2d& p) const {
     return {int(std::lround((p.y() - box_.y0) / kCell * 8)), int(std::lround((p.x() - box_.x0) / kCell * 8))};
   }
-  // Footprint of an object at a pose, dilated by `grow` metres, as a mask over the grid.
-  cv::Mat footprint(const ObjectModel& m, const Pose2& pose, double grow) const {
-    cv::Mat mask(rows_, cols_, CV_8UC1, cv::Scalar(0));
+
+  /// A footprint: the cells under an object (or a part) within a region of interest.
+  struct Footprint {
+    cv::Rect roi;
+    cv::Mat mask;  // roi-sized
+    bool empty() const { return roi.area() == 0; }
+  };
+
+  Footprint footprint(const ObjectModel& m, const Pose2& pose, int only_part = -1, int pad = 1) const {
     std::vector<std::vector<cv::Point>> polys;
-    for (const auto& part : m.parts) {
+    int x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
+    for (std::size_t pi = 0; pi < m.parts.size(); ++pi) {
+      if (only_part >= 0 && int(pi) != only_part) continue;
       std::vector<cv::Point> pl;
-      for (const auto& v : part.outline) pl.push_back(cell(pose.toRobot(v).head<2>()));
+      for (const auto& v : m.parts[pi].outline) {
+        const cv::Point c = cell(pose.toRobot(v).head<2>());
+        pl.push_back(c);
+        x0 = std::min(x0, c.x >> 3); x1 = std::max(x1, c.x >> 3);
+        y0 = std::min(y0, c.y >> 3); y1 = std::max(y1, c.y >> 3);
+      }
       polys.push_back(std::move(pl));
     }
-    cv::fillPoly(mask, polys, cv::Scalar(255), cv::LINE_8, 3);
-    const int r = int(std::ceil(grow / kCell));
-    if (r > 0) cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
-    return mask;
+    Footprint f;
+    f.roi = cv::Rect(x0 - pad, y0 - pad, x1 - x0 + 2 * pad + 1, y1 - y0 + 2 * pad + 1) & cv::Rect(0, 0, cols_, rows_);
+    if (f.roi.area() == 0) return f;
+    f.mask = cv::Mat(f.roi.size(), CV_8UC1, cv::Scalar(0));
+    const cv::Point off(-f.roi.x * 8, -f.roi.y * 8);
+    for (auto& pl : polys)
+      for (auto& p : pl) p += off;
+    cv::fillPoly(f.mask, polys, cv::Scalar(255), cv::LINE_8, 3);
+    return f;
   }
-  // Zones the fingers need around a target's designated point.
-  void addFingerZones(cv::Mat& mask, const ObjectModel& m, const Pose2& pose, int point) const {
+
+  /// True if any footprint cell lies closer than `gap` metres to an occupied cell.
+  bool tooClose(const Footprint& f, double gap) const {
+    const float limit = float(gap / kCell);
+    for (int r = 0; r < f.roi.height; ++r) {
+      const auto* m = f.mask.ptr<uchar>(r);
+      const auto* d = dist_.ptr<float>(r + f.roi.y) + f.roi.x;
+      for (int c = 0; c < f.roi.width; ++c)
+        if (m[c] && d[c] <= limit) return true;
+    }
+    return false;
+  }
+  /// True if the footprint touches a target's zone (its clearance and finger zones).
+  bool inTargetZone(const Footprint& f) const {
+    for (int r = 0; r < f.roi.height; ++r) {
+      const auto* m = f.mask.ptr<uchar>(r);
+      const auto* z = zone_.ptr<uchar>(r + f.roi.y) + f.roi.x;
+      for (int c = 0; c < f.roi.width; ++c)
+        if (m[c] && z[c]) return true;
+    }
+    return false;
+  }
+  double maxHeightUnder(const Footprint& f) const {
+    double h = 0;
+    cv::minMaxLoc(height_(f.roi), nullptr, &h, nullptr, nullptr, f.mask);
+    return h;
+  }
+  /// Marks an object as placed: occupancy, distances, heights.
+  void place(const ObjectModel& m, const Pose2& pose) {
+    for (int pi = 0; pi < int(m.parts.size()); ++pi) {
+      const Footprint f = footprint(m, pose, pi);
+      if (f.empty()) continue;
+      occ_(f.roi).setTo(255, f.mask);
+      const auto& part = m.parts[std::size_t(pi)];
+      const float top = float(pose.base_z + part.profile.bottom_m + part.profile.height_m);
+      cv::Mat h = height_(f.roi);
+      h.setTo(top, f.mask & (h < top));
+    }
+    cv::Mat freeCells = occ_ == 0;
+    cv::distanceTransform(freeCells, dist_, cv::DIST_L2, cv::DIST_MASK_5);
+  }
+  /// Reserves a target's clearance and the zones its fingers need at its designated point.
+  void reserveTarget(const ObjectModel& m, const Pose2& pose, int point, double clearance) {
+    const Footprint f = footprint(m, pose, -1, int(std::ceil(clearance / kCell)) + 1);
+    if (!f.empty()) {
+      // Cells within `clearance` of the footprint (a distance transform is far cheaper than
+      // dilating with a large disc).
+      cv::Mat outside = f.mask == 0, dist;
+      cv::distanceTransform(outside, dist, cv::DIST_L2, cv::DIST_MASK_5);
+      zone_(f.roi).setTo(255, dist <= float(clearance / kCell));
+    }
     const auto& dp = m.points[std::size_t(point)];
     const Eigen::Vector2d c = pose.toRobot(dp.position).head<2>();
     if (dp.any_angle) {
-      cv::circle(mask, cell(c), int((dp.width_m / 2 + 0.014) / kCell * 8), cv::Scalar(255), cv::FILLED, cv::LINE_8, 3);
+      cv::circle(zone_, cell(c), int((dp.width_m / 2 + 0.014) / kCell * 8), cv::Scalar(255), cv::FILLED, cv::LINE_8, 3);
       return;
     }
     const Eigen::Vector2d d = pose.direction(dp.closing_angle_rad);
     for (double s : {-1.0, 1.0}) {
-      const Eigen::Vector2d f = c + s * (dp.width_m / 2 + 0.006) * d;
-      cv::circle(mask, cell(f), int(0.011 / kCell * 8), cv::Scalar(255), cv::FILLED, cv::LINE_8, 3);
+      const Eigen::Vector2d p = c + s * (dp.width_m / 2 + 0.006) * d;
+      cv::circle(zone_, cell(p), int(0.011 / kCell * 8), cv::Scalar(255), cv::FILLED, cv::LINE_8, 3);
     }
   }
-  bool overlaps(const cv::Mat& mask, uchar what_min) const {
-    for (int r = 0; r < rows_; ++r) {
-      const auto* m = mask.ptr<uchar>(r);
-      const auto* o = occ_.ptr<uchar>(r);
-      for (int c = 0; c < cols_; ++c)
-        if (m[c] && o[c] >= what_min) return true;
-    }
-    return false;
-  }
-  double maxHeightUnder(const cv::Mat& mask) const {
-    double h = 0;
-    cv::minMaxLoc(height_, nullptr, &h, nullptr, nullptr, mask);
-    return h;
-  }
-  void mark(const cv::Mat& mask, uchar value) { occ_.setTo(value, mask & (occ_ < value)); }
-  void raise(const ObjectModel& m, const Pose2& pose) {
-    for (const auto& part : m.parts) {
-      cv::Mat mask(rows_, cols_, CV_8UC1, cv::Scalar(0));
-      std::vector<cv::Point> pl;
-      for (const auto& v : part.outline) pl.push_back(cell(pose.toRobot(v).head<2>()));
-      cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{pl}, cv::Scalar(255), cv::LINE_8, 3);
-      const float top = float(pose.base_z + part.profile.bottom_m + part.profile.height_m);
-      cv::Mat higher = mask & (height_ < top);
-      height_.setTo(top, higher);
-    }
-  }
-  const TableBox& box() const { return box_; }
 
  private:
   TableBox box_;
   int cols_, rows_;
-  cv::Mat occ_, height_;
+  cv::Mat occ_, zone_, height_, dist_;
 };
 
 bool samplePose(const ObjectModel& m, const TableBox& b, double margin, Rng& rng, Pose2& pose) {
@@ -162,12 +205,10 @@ Arrangement arrange(const ArrangementRequest& req, const ArrangementOptions& opt
     for (int a = 0; a < opt.attempts_per_object && !placed; ++a) {
       Pose2 pose;
       if (!samplePose(m, box, opt.margin_m, rng, pose)) break;
-      cv::Mat probe = grid.footprint(m, pose, std::max(gap, opt.target_clearance_m));
-      if (grid.overlaps(probe, kOccupied)) continue;
-      cv::Mat zone = grid.footprint(m, pose, opt.target_clearance_m);
-      grid.addFingerZones(zone, m, pose, req.target_points[t]);
-      grid.mark(zone, kTargetZone);
-      grid.raise(m, pose);
+      const auto fp = grid.footprint(m, pose);
+      if (grid.tooClose(fp, std::max(gap, opt.target_clearance_m)) || grid.inTargetZone(fp)) continue;
+      grid.reserveTarget(m, pose, req.target_points[t], opt.target_clearance_m);
+      grid.place(m, pose);
       out.scene.add(req.targets[t], pose);
       placed = true;
     }
@@ -191,17 +232,16 @@ Arrangement arrange(const ArrangementRequest& req, const ArrangementOptions& opt
     for (int a = 0; a < opt.attempts_per_object; ++a) {
       Pose2 pose;
       if (!samplePose(m, box, opt.margin_m, rng, pose)) break;
-      cv::Mat fp = grid.footprint(m, pose, gap);
+      const auto fp = grid.footprint(m, pose);
+      if (grid.inTargetZone(fp)) continue;
       if (req.clutter == Clutter::Dense) {
         // Dense clutter: may rest on other distractors, never on or against a target.
-        if (grid.overlaps(fp, kTargetZone)) continue;
         pose.base_z = grid.maxHeightUnder(fp);
         if (pose.base_z > opt.max_stack_m) continue;
-      } else if (grid.overlaps(fp, kOccupied)) {
+      } else if (grid.tooClose(fp, gap)) {
         continue;
       }
-      grid.mark(gap > 0 ? grid.footprint(m, pose, 0.0) : fp, kOccupied);
-      grid.raise(m, pose);
+      grid.place(m, pose);
       out.scene.add(req.distractor_pool[di], pose);
       out.distractors.push_back(di);
       break;

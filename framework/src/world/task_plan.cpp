@@ -136,6 +136,9 @@ std::vector<ObjectTruth> labelScene(const Scene& scene, const RenderResult& rend
 
 namespace {
 
+// Objects showing fewer pixels than this are removed from a scene (see renderTask).
+constexpr int kMinVisiblePx = 30;
+
 // The demonstrated grasp of each target lies inside the image, on the visible target.
 bool targetsUsable(const RenderedExample& ex, double min_visible) {
   const cv::Size size = ex.render.instances.size();
@@ -193,10 +196,24 @@ RenderedTask renderTask(const WorldPlan& world, const TaskPlan& task, const Rend
       ex.scene.table.pattern_seed = std::uint32_t(rng.next());
       Rng noiseRng = rng.fork(77);
       ex.render = task.noise ? renderer.render(ex.scene, world.config.noise, noiseRng) : renderer.render(ex.scene);
+      // A distractor buried under others would be labelled without a single visible pixel:
+      // take such objects off the table and draw the scene again.
+        bool removed = false;
+      for (std::size_t i = ex.scene.objects.size(); i-- > 2;) {
+        if (ex.render.visibility[i].visible_px < kMinVisiblePx) {
+          ex.scene.remove(i);
+          removed = true;
+        }
+      }
+      if (removed) {
+        Rng again = rng.fork(77);
+        ex.render = task.noise ? renderer.render(ex.scene, world.config.noise, again) : renderer.render(ex.scene);
+      }
       ex.objects = labelScene(ex.scene, ex.render, renderer.camera(), ids, task.points);
       if (!targetsUsable(ex, world.config.min_target_visible)) continue;
       if (definesSupport)
-        for (auto d : a.distractors) dsup.insert(poolIdx[d]);
+        for (auto d : a.distractors)
+          if (ex.scene.find(cat.at(poolIdx[d]).model->id) >= 0) dsup.insert(poolIdx[d]);
       out.examples.push_back(std::move(ex));
       ok = true;
     }
