@@ -1,0 +1,1 @@
+fewgrasp_add_plugin(single_decoder SOURCES single_decoder.cpp)

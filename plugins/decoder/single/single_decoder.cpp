@@ -1,0 +1,87 @@
+#include "single_decoder.h"
+
+#include <cmath>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/evaluation/primitive_decoding.h"
+
+namespace fewgrasp::decoders {
+namespace {
+
+/// Depth at a pixel, or the nearest valid reading within `radius` px (depth holes at object
+/// edges are common); 0 if there is none.
+double validDepth(const RgbdImage& image, double u, double v, double radius) {
+  const double d0 = image.depthAt(u, v);
+  if (d0 > 0) return d0;
+  double best = 0, best_dist = 1e9;
+  const int r = int(std::ceil(radius));
+  for (int dv = -r; dv <= r; ++dv)
+    for (int du = -r; du <= r; ++du) {
+      const double dist = std::hypot(du, dv);
+      if (dist > radius || dist >= best_dist) continue;
+      const int uu = int(std::lround(u)) + du, vv = int(std::lround(v)) + dv;
+      if (uu < 0 || vv < 0 || uu >= image.width() || vv >= image.height()) continue;
+      const float d = image.depth.at<float>(vv, uu);
+      if (d > 0) { best = d; best_dist = dist; }
+    }
+  return best;
+}
+
+}  // namespace
+
+plugin::ParamSchema SingleDecoder::schema() {
+  plugin::ParamSchema s;
+  s.number("threshold", 0.0, "minimum confidence score S to return a grasp (the paper picks at 0.8; 0 = always the best)").range(0, 1);
+  s.integer("max_instances", 1, "grasps per branch: 1 = the argmax; more = confidence peaks, best first").range(1, 100);
+  s.number("min_distance_cells", 3.0, "non-maximum suppression: minimum distance between two peaks, in map cells").atLeast(0);
+  s.number("depth_search_px", 6.0, "where the depth image has no reading at a grasp, use the nearest one within this radius").atLeast(0);
+  return s;
+}
+
+SingleDecoder::SingleDecoder(const plugin::Params& p)
+    : threshold_(p.get<double>("threshold")),
+      max_instances_(p.get<int>("max_instances")),
+      min_distance_cells_(p.get<double>("min_distance_cells")),
+      depth_search_px_(p.get<double>("depth_search_px")) {}
+
+std::vector<DecodedGrasp> SingleDecoder::decode(const GraspMaps& maps, const RgbdImage& image) const {
+  if (maps.encoding != MapEncoding::GraspPrimitives)
+    throw UsageError("single decoder: it reads grasp-primitive maps (IGML); these maps are quality/angle/width maps");
+  std::vector<DecodedGrasp> out;
+  for (int b = 0; b < int(maps.branches.size()); ++b) {
+    std::vector<PlanarGrasp> grasps;
+    if (max_instances_ == 1) {
+      const PlanarGrasp g = evaluation::bestPrimitiveGrasp(maps, b);
+      if (g.score >= threshold_) grasps.push_back(g);
+    } else {
+      grasps = evaluation::primitivePeaks(maps, b, threshold_, min_distance_cells_, max_instances_);
+    }
+    for (const PlanarGrasp& g : grasps) {
+      DecodedGrasp d;
+      d.branch = b;
+      d.pixel = g;
+      d.robot.score = g.score;
+      // Maps may cover an image of another size than the observation: scale pixels.
+      const double su = double(image.width()) / maps.image_size.width, sv = double(image.height()) / maps.image_size.height;
+      const double u = g.x * su, v = g.y * sv;
+      const double z = validDepth(image, u, v, depth_search_px_);
+      if (z > 0) {
+        d.robot.position = image.camera.pixelToRobot(u, v, z);
+        d.robot.yaw_rad = image.camera.imageAngleToRobotYaw(g.angle_deg, u, v, z);
+        d.robot.width_m = image.camera.pixelsToMetres(g.width_px * su, z);
+      } else {
+        d.robot.score = 0;  // no depth near the grasp: robot fields stay zero, not executable
+      }
+      out.push_back(d);
+    }
+  }
+  return out;
+}
+
+}  // namespace fewgrasp::decoders
+
+FEWGRASP_PLUGIN_ENTRY(registerPlugins) {
+  registerPlugins.add<fewgrasp::decoders::SingleDecoder>(
+      "single", "1.0.0", "IGML three-step inference: best grasp (or peaks) per branch with a confidence threshold",
+      fewgrasp::decoders::SingleDecoder::schema());
+}

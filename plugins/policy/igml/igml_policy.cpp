@@ -1,0 +1,137 @@
+#include "igml_policy.h"
+
+#include <spdlog/spdlog.h>
+#include <torch/autograd.h>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/learning/seed.h"
+#include "fewgrasp/learning/tensor.h"
+
+namespace fewgrasp::igml {
+
+plugin::ParamSchema IgmlPolicy::schema(Variant variant) {
+  plugin::ParamSchema s;
+  s.path("checkpoint", std::string(""), "trained weights (fewgrasp train's final.pt); empty = untrained weights from init_seed");
+  s.text("backbone", std::string("compact"), "network backbone").oneOf({"compact", "resnet50_40"});
+  s.text("input", std::string("rgbd"), "input channels").oneOf({"rgb", "rgbd"});
+  s.integer("branches", 2, "object branches: 2 (o1, o2) or 1 (single-object tasks)").range(1, 2);
+  s.text("norm", std::string("none"), "normalisation, identical in training and at test: batch statistics of each call, per-image statistics, or none").oneOf({"batch", "image", "none"});
+  s.integers("compact_channels", std::vector<std::int64_t>{16, 32, 64, 64}, "compact backbone: channels of its four conv groups").atLeast(1);
+  s.integer("head_channels", 64, "hidden channels of the head (the authors use 256 with resnet50_40)").atLeast(1);
+  s.integer("inner_steps", 1, "gradient steps of fast adaptation").range(0, 1000);
+  s.number("inner_lr", 0.06, "inner learning rate η (ignored when the checkpoint holds learned rates)").range(0, 100);
+  s.text("adapt", std::string("head"), "parameters adapted by the inner loop: the head (as the authors) or all").oneOf({"head", "all"});
+  s.number("adaptive_kappa", variant == Variant::P ? 0.0 : 0.09, "adaptive loss weight of label 0 (κ; 0 = learn from positives only)").atLeast(0);
+  s.number("adaptive_alpha", 9.0, "adaptive loss weight of label 1 (α)").atLeast(0);
+  s.number("adaptive_nu", 0.0, "adaptive loss weight of label -1 (ν; 0 in the paper)").atLeast(0);
+  s.integer("threads", 1, "torch threads").range(1, 64);
+  s.integer("init_seed", 0, "seed of the initial weights when no checkpoint is given").atLeast(0);
+  return s;
+}
+
+IgmlPolicy::IgmlPolicy(const plugin::Params& p, Variant variant) : variant_(variant) {
+  NetworkConfig c;
+  c.backbone = p.get<std::string>("backbone");
+  c.input = learning::parseInputChannels(p.get<std::string>("input"));
+  c.branches = p.get<int>("branches");
+  c.norm = parseNorm(p.get<std::string>("norm"));
+  c.compact_channels = p.get<std::vector<std::int64_t>>("compact_channels");
+  c.head_channels = p.get<std::int64_t>("head_channels");
+  input_ = c.input;
+  net_ = std::make_unique<Network>(c);
+  inner_.steps = p.get<int>("inner_steps");
+  inner_.lr = p.get<double>("inner_lr");
+  inner_.scope = p.get<std::string>("adapt") == "all" ? AdaptScope::All : AdaptScope::Head;
+  inner_.loss = {p.get<double>("adaptive_kappa"), p.get<double>("adaptive_alpha"), p.get<double>("adaptive_nu")};
+  learning::setTorchThreads(p.get<int>("threads"));
+  learning::seedTorch(std::uint64_t(p.get<std::int64_t>("init_seed")));
+  theta_ = net_->initialWeights();
+  const auto ckpt = p.path("checkpoint");
+  if (!ckpt.empty()) loadWeights(ckpt);
+}
+
+std::map<std::string, std::string> IgmlPolicy::checkpointSignature() const { return net_->config().signature(); }
+
+void IgmlPolicy::loadWeights(const std::filesystem::path& file) {
+  const learning::Checkpoint c = learning::loadCheckpoint(file);
+  learning::requireMetadata(c, file, checkpointSignature());
+  learning::NamedTensors named = net_->named(theta_);
+  learning::copyTensorsInto(c, file, named, {"adam.", "inner_rate."});
+  rates_.clear();
+  const auto idx = adaptedIndices(*net_, inner_.scope);
+  if (c.has("inner_rate.0")) {
+    if (c.meta("adapt") != (inner_.scope == AdaptScope::All ? "all" : "head"))
+      throw InputError(file.string() + ": checkpoint learned inner rates for adapt = '" + c.meta("adapt") +
+                       "' but the configuration asks for adapt = '" +
+                       (inner_.scope == AdaptScope::All ? "all" : "head") + "'");
+    for (std::size_t k = 0; k < idx.size(); ++k) rates_.push_back(c.tensor("inner_rate." + std::to_string(k), file).clone());
+  }
+  reset();
+}
+
+PolicyInfo IgmlPolicy::info() const {
+  PolicyInfo i;
+  i.encoding = MapEncoding::GraspPrimitives;
+  i.branches = net_->config().branches;
+  i.needs_support = true;
+  return i;
+}
+
+std::pair<torch::Tensor, torch::Tensor> IgmlPolicy::supportTensors(const SupportSet& support) const {
+  support.validate();
+  std::vector<const RgbdImage*> images;
+  std::vector<torch::Tensor> labels;
+  const int nb = net_->config().branches;
+  for (const SupportExample& ex : support.examples) {
+    images.push_back(&ex.image);
+    std::vector<std::optional<BranchLabel>> branches(nb);
+    for (int b = 0; b < nb && b < int(ex.targets.size()); ++b)
+      if (ex.targets[b]) branches[b] = BranchLabel{{ex.targets[b]->grasp}, ex.targets[b]->pose_known};
+    labels.push_back(makeLabels(branches, cv::Size(ex.image.width(), ex.image.height()), labels_));
+  }
+  return {learning::imagesToBatch(images, input_), torch::stack(labels)};
+}
+
+void IgmlPolicy::adapt(const SupportSet& support) {
+  auto [x, y] = supportTensors(support);
+  phi_ = igml::adapt(*net_, theta_, x, y, inner_, /*create_graph=*/false, rates_).weights;
+  adapted_ = true;
+}
+
+void IgmlPolicy::reset() {
+  phi_.clear();
+  adapted_ = false;
+}
+
+torch::Tensor IgmlPolicy::logits(const torch::Tensor& x) const {
+  torch::NoGradGuard guard;
+  return net_->forward(x, adapted_ ? phi_ : theta_);
+}
+
+GraspMaps IgmlPolicy::predict(const RgbdImage& image) {
+  const torch::Tensor x = learning::imageToTensor(image, input_).unsqueeze(0);
+  const torch::Tensor p = torch::sigmoid(logits(x))[0];
+  GraspMaps maps;
+  maps.encoding = MapEncoding::GraspPrimitives;
+  maps.layout = labels_.layout;
+  maps.image_size = cv::Size(image.width(), image.height());
+  const int per = labels_.layout.channels();
+  for (int b = 0; b < net_->config().branches; ++b) {
+    std::vector<cv::Mat> channels;
+    for (int c = 0; c < per; ++c) channels.push_back(learning::tensorToMat(p[b * per + c]));
+    maps.branches.push_back(std::move(channels));
+  }
+  return maps;
+}
+
+}  // namespace fewgrasp::igml
+
+FEWGRASP_PLUGIN_ENTRY(registerPlugins) {
+  using namespace fewgrasp::igml;
+  registerPlugins.add<IgmlP>("igml_p", "1.0.0",
+                             "IGML-P: meta-learned instance grasping, adapts from positives only (kappa = 0)",
+                             IgmlPolicy::schema(Variant::P));
+  registerPlugins.add<IgmlPN>("igml_pn", "1.0.0",
+                              "IGML-PN: meta-learned instance grasping, adapts from positives and negatives",
+                              IgmlPolicy::schema(Variant::PN));
+}

@@ -1,0 +1,334 @@
+// Meta-training of IGML (paper §III-B, eqs. 2-3) on a fewgrasp dataset's train split.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+#include <torch/autograd.h>
+
+#include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/core/progress.h"
+#include "fewgrasp/core/random.h"
+#include "fewgrasp/dataset/augmentation.h"
+#include "fewgrasp/dataset/dataset.h"
+#include "fewgrasp/evaluation/task_evaluation.h"
+#include "fewgrasp/learning/checkpoint.h"
+#include "fewgrasp/learning/loss_curve.h"
+#include "fewgrasp/learning/seed.h"
+#include "fewgrasp/learning/tensor.h"
+#include "igml_policy.h"
+
+namespace fewgrasp::igml {
+namespace {
+
+std::string fnv1a(const std::string& text, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+/// The commit of the source tree the config lives in, or "unknown" outside git.
+std::string gitCommit(const std::filesystem::path& folder) {
+  const std::string cmd = "git -C '" + (folder.empty() ? std::string(".") : folder.string()) +
+                          "' rev-parse --short HEAD 2>/dev/null";
+  std::string out;
+  if (FILE* f = popen(cmd.c_str(), "r")) {
+    char buf[64];
+    while (fgets(buf, sizeof buf, f)) out += buf;
+    pclose(f);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+std::optional<BranchLabel> queryBranch(const dataset::ExampleData& ex, int b) {
+  const dataset::ObjectLabel* t = ex.target(b);
+  if (!t || t->target_grasps.empty()) return std::nullopt;
+  BranchLabel l;
+  for (const auto& g : t->target_grasps) l.grasps.push_back(g.grasp);
+  return l;
+}
+
+std::optional<BranchLabel> supportBranch(const dataset::ExampleData& ex, int b) {
+  const auto demo = ex.demonstration(b);
+  if (!demo) return std::nullopt;
+  return BranchLabel{{demo->grasp}, demo->pose_known};
+}
+
+struct Batch {
+  torch::Tensor sx, sy, qx, qy;
+};
+
+}  // namespace
+
+plugin::ParamSchema IgmlPolicy::trainingSchema() const {
+  plugin::ParamSchema s;
+  s.path("dataset", std::nullopt, "dataset folder (fewgrasp dataset generate); its train split is used");
+  s.integer("steps", 3000, "outer (meta) steps in total").atLeast(1);
+  s.integer("tasks_per_step", 1, "tasks per meta-batch").range(1, 64);
+  s.integer("support_shots", 1, "support images per task in training (k_shot)").range(1, 20);
+  s.integer("query_per_task", 4, "query images per task").range(1, 32);
+  s.number("meta_lr", 0.0015, "Adam learning rate β of the outer loop").range(0, 1);
+  s.flag("second_order", true, "keep the graph through the inner step (false = first-order MAML)");
+  s.flag("learn_inner_lr", false, "learn one inner step size per adapted tensor (Meta-SGD / MAML++), initialised to inner_lr");
+  s.number("meta_kappa", 1.0, "meta loss weight of label 0 (κ)").atLeast(0);
+  s.number("meta_alpha", 9.0, "meta loss weight of label 1 (α)").atLeast(0);
+  s.number("meta_nu", 9.0, "meta loss weight of label -1 (ν)").atLeast(0);
+  s.number("grad_clip", 10.0, "clip the meta-gradient's L2 norm to this (0 = off)").atLeast(0);
+  s.integer("validation_tasks", 6, "last train tasks held out of meta-training, validated on their held-out examples").range(0, 50);
+  s.integer("validation_shots", 5, "support shots used by validation").range(1, 20);
+  s.integer("validate_every", 250, "steps between validations (0 = only at the end)").atLeast(0);
+  s.integer("checkpoint_every", 100, "steps between resumable checkpoints (last.pt)").atLeast(1);
+  s.integer("log_every", 10, "steps per loss-curve row").atLeast(1);
+  s.integer("progress_seconds", 10, "seconds between progress lines").atLeast(1);
+  s.path("init_checkpoint", std::string(""), "start from these weights instead of a fresh initialisation (e.g. IGML-PN from IGML-P)");
+  s.flag("augment", true, "augment training images (paper §IV-A)");
+  s.number("max_translation_px", 40.0, "augmentation: uniform shift in [-t, t] px").atLeast(0);
+  s.number("max_rotation_deg", 20.0, "augmentation: small rotation in [-r, r] degrees").range(0, 180);
+  s.number("max_zoom", 0.0, "augmentation: zoom in [1 - z, 1 + z]").range(0, 0.5);
+  s.flag("right_angles", true, "augmentation: random 0/90/180/270 degree turns");
+  s.flag("flips", true, "augmentation: horizontal and vertical flips");
+  s.number("max_brightness", 0.2, "augmentation: brightness factor in [1 - b, 1 + b]").range(0, 1);
+  s.number("max_channel_gain", 0.1, "augmentation: per-channel gain in [1 - g, 1 + g]").range(0, 1);
+  s.flag("permute_channels", true, "augmentation: random RGB channel permutation");
+  s.number("swap_probability", 0.5, "augmentation: probability of exchanging o1 and o2").range(0, 1);
+  return s;
+}
+
+TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
+  const plugin::Params& p = request.params;
+  const auto start_time = std::chrono::steady_clock::now();
+  learning::setTorchThreads(request.threads);
+  learning::seedTorch(request.seed);
+
+  const dataset::Dataset ds = dataset::Dataset::open(p.path("dataset"));
+  if (!ds.hasSplit("train")) throw InputError(p.path("dataset").string() + ": dataset has no train split");
+  const auto& all_tasks = ds.tasks("train");
+  const int n_val = p.get<int>("validation_tasks");
+  if (int(all_tasks.size()) <= n_val)
+    throw InputError("validation_tasks = " + std::to_string(n_val) + ": the train split has only " +
+                     std::to_string(all_tasks.size()) + " tasks");
+  std::vector<const dataset::Task*> train_tasks, val_tasks;
+  for (std::size_t i = 0; i < all_tasks.size(); ++i)
+    (int(i) < int(all_tasks.size()) - n_val ? train_tasks : val_tasks).push_back(&all_tasks[i]);
+  const int k_shot = p.get<int>("support_shots"), n_query = p.get<int>("query_per_task");
+  for (const dataset::Task* t : train_tasks)
+    if (int(t->training.size()) < k_shot + n_query)
+      throw InputError(t->id + ": " + std::to_string(t->training.size()) + " training examples, but support_shots + query_per_task = " +
+                       std::to_string(k_shot + n_query));
+
+  dataset::AugmentationOptions aug;
+  aug.max_translation_px = p.get<double>("max_translation_px");
+  aug.max_rotation_deg = p.get<double>("max_rotation_deg");
+  aug.max_zoom = p.get<double>("max_zoom");
+  aug.right_angles = p.get<bool>("right_angles");
+  aug.flips = p.get<bool>("flips");
+  aug.max_brightness = p.get<double>("max_brightness");
+  aug.max_channel_gain = p.get<double>("max_channel_gain");
+  aug.permute_channels = p.get<bool>("permute_channels");
+  aug.swap_probability = p.get<double>("swap_probability");
+  aug.validate();
+  const bool augment = p.get<bool>("augment");
+  const dataset::Augmenter augmenter(aug);
+
+  const std::size_t total_steps = std::size_t(p.get<std::int64_t>("steps"));
+  const bool second_order = p.get<bool>("second_order");
+  const LossWeights meta_loss{p.get<double>("meta_kappa"), p.get<double>("meta_alpha"), p.get<double>("meta_nu")};
+  const double grad_clip = p.get<double>("grad_clip");
+  const auto out = request.output_dir;
+  std::filesystem::create_directories(out);
+  const auto last_path = out / "last.pt", final_path = out / "final.pt";
+  const auto csv_path = out / "loss.csv", png_path = out / "loss.png";
+
+  // Metadata recorded in every checkpoint.
+  std::map<std::string, std::string> meta = checkpointSignature();
+  meta["variant"] = variant_ == Variant::P ? "igml_p" : "igml_pn";
+  meta["adapt"] = inner_.scope == AdaptScope::All ? "all" : "head";
+  meta["inner_steps"] = std::to_string(inner_.steps);
+  meta["inner_lr"] = std::to_string(inner_.lr);
+  meta["adaptive_loss"] = std::to_string(inner_.loss.kappa) + "," + std::to_string(inner_.loss.alpha) + "," +
+                          std::to_string(inner_.loss.nu);
+  meta["second_order"] = second_order ? "true" : "false";
+  meta["config_file"] = request.config_file.string();
+  meta["config"] = request.config_text;
+  meta["seed"] = std::to_string(request.seed);
+  meta["dataset"] = ds.root().string();
+  meta["dataset_name"] = ds.info().name;
+  meta["dataset_seed"] = std::to_string(ds.info().seed);
+  meta["dataset_hash"] = fnv1a(readTextFile(ds.root() / "dataset.yaml") + readTextFile(ds.root() / "objects.yaml"));
+  meta["commit"] = gitCommit(request.config_file.parent_path());
+
+  // Parameters θ (and learned rates) start fresh, from init_checkpoint, or from last.pt.
+  theta_ = net_->initialWeights();
+  const auto idx = adaptedIndices(*net_, inner_.scope);
+  rates_.clear();
+  if (p.get<bool>("learn_inner_lr"))
+    for (std::size_t k = 0; k < idx.size(); ++k) rates_.push_back(torch::full({}, inner_.lr, torch::kFloat32));
+  const auto init = p.path("init_checkpoint");
+  if (!init.empty()) {
+    const auto c = learning::loadCheckpoint(init);
+    learning::requireMetadata(c, init, checkpointSignature());
+    auto named = net_->named(theta_);
+    learning::copyTensorsInto(c, init, named, {"adam.", "inner_rate."});
+    if (!rates_.empty() && c.has("inner_rate.0"))
+      for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = c.tensor("inner_rate." + std::to_string(k), init).clone();
+    spdlog::info("starting from the weights of {}", init.string());
+  }
+  Adam adam(p.get<double>("meta_lr"));
+  std::vector<torch::Tensor> params = theta_;
+  params.insert(params.end(), rates_.begin(), rates_.end());
+  adam.initialise(params);
+  learning::LossCurve curve({"meta_loss", "adaptive_loss", "validation_success"});
+  std::size_t step = 0;
+  if (request.resume && std::filesystem::exists(last_path)) {
+    const auto c = learning::loadCheckpoint(last_path);
+    learning::requireMetadata(c, last_path, checkpointSignature());
+    learning::NamedTensors named;
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      named.emplace_back(i < theta_.size() ? net_->params()[i].name : "inner_rate." + std::to_string(i - theta_.size()),
+                         params[i]);
+      named.emplace_back("adam.m." + std::to_string(i), adam.m()[i]);
+      named.emplace_back("adam.v." + std::to_string(i), adam.v()[i]);
+    }
+    learning::copyTensorsInto(c, last_path, named);
+    step = std::stoull(c.meta("step", "0"));
+    adam.setSteps(std::stoll(c.meta("adam_step", "0")));
+    if (std::filesystem::exists(csv_path)) {
+      curve = learning::LossCurve::readCsv(csv_path);
+      curve.truncateAfter(double(step));
+    }
+    spdlog::info("resuming from {} at step {}", last_path.string(), step);
+  }
+  for (auto& t : params) t.requires_grad_(true);
+  auto syncFromParams = [&] {
+    for (std::size_t i = 0; i < theta_.size(); ++i) theta_[i] = params[i];
+    for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = params[theta_.size() + k];
+  };
+  syncFromParams();
+
+  auto saveCheckpoint = [&](const std::filesystem::path& path, bool with_optimiser) {
+    learning::Checkpoint c;
+    c.metadata = meta;
+    c.metadata["step"] = std::to_string(step);
+    c.metadata["adam_step"] = std::to_string(adam.steps());
+    c.metadata["elapsed_s"] = std::to_string(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count());
+    c.tensors = net_->named(theta_);
+    for (std::size_t k = 0; k < rates_.size(); ++k) c.tensors.emplace_back("inner_rate." + std::to_string(k), rates_[k]);
+    if (with_optimiser)
+      for (std::size_t i = 0; i < params.size(); ++i) {
+        c.tensors.emplace_back("adam.m." + std::to_string(i), adam.m()[i]);
+        c.tensors.emplace_back("adam.v." + std::to_string(i), adam.v()[i]);
+      }
+    learning::saveCheckpoint(path, c);
+  };
+
+  auto validate = [&]() -> double {
+    if (val_tasks.empty()) return std::numeric_limits<double>::quiet_NaN();
+    int ok = 0, n = 0;
+    for (const dataset::Task* t : val_tasks) {
+      const auto r = evaluation::evaluateTask(*this, *t, std::min<int>(p.get<int>("validation_shots"), int(t->support.size())),
+                                              ds.camera());
+      ok += r.successes();
+      n += int(r.examples.size());
+    }
+    reset();
+    return n ? double(ok) / n : std::numeric_limits<double>::quiet_NaN();
+  };
+
+  auto makeBatch = [&](const dataset::Task& task, Rng& rng) {
+    const auto order = rng.permutation(task.training.size());
+    std::vector<torch::Tensor> sx, sy, qx, qy;
+    for (int i = 0; i < k_shot + n_query; ++i) {
+      dataset::ExampleData ex = task.training[order[i]].load(ds.camera());
+      if (augment) ex = augmenter.apply(ex, rng);
+      const bool support = i < k_shot;
+      std::vector<std::optional<BranchLabel>> branches(net_->config().branches);
+      for (int b = 0; b < net_->config().branches; ++b) branches[b] = support ? supportBranch(ex, b) : queryBranch(ex, b);
+      torch::Tensor y = makeLabels(branches, cv::Size(ex.image.width(), ex.image.height()), labels_);
+      torch::Tensor x = learning::imageToTensor(ex.image, input_);
+      (support ? sx : qx).push_back(x);
+      (support ? sy : qy).push_back(y);
+    }
+    return Batch{torch::stack(sx), torch::stack(sy), torch::stack(qx), torch::stack(qy)};
+  };
+
+  const Rng base_rng(request.seed);
+  const std::size_t steps_this_run =
+      request.max_steps ? std::min(total_steps, step + request.max_steps) : total_steps;
+  spdlog::info("meta-training {} ({} backbone, {} parameters, {} in the head) for steps {}..{} on {} tasks, validating on {}",
+               meta["variant"], net_->config().backbone, net_->parameterCount(), net_->parameterCount(true), step,
+               steps_this_run, train_tasks.size(), val_tasks.size());
+  Progress progress("meta-training", steps_this_run - step,
+                    std::chrono::milliseconds(1000 * p.get<std::int64_t>("progress_seconds")));
+  const std::size_t first_step = step;
+  double meta_sum = 0, adapt_sum = 0;
+  int window = 0;
+  double last_val = std::numeric_limits<double>::quiet_NaN(), last_meta = 0, last_adapt = 0;
+  const int log_every = p.get<int>("log_every"), validate_every = p.get<int>("validate_every");
+  const int checkpoint_every = p.get<int>("checkpoint_every");
+  while (step < steps_this_run) {
+    Rng rng = base_rng.fork(step);  // per-step stream: resuming reproduces the same batches
+    torch::Tensor loss;
+    double adaptive = 0;
+    for (int t = 0; t < p.get<int>("tasks_per_step"); ++t) {
+      const dataset::Task& task = *train_tasks[std::size_t(rng.integer(0, std::int64_t(train_tasks.size()) - 1))];
+      const Batch b = makeBatch(task, rng);
+      TaskLoss tl = taskLoss(*net_, theta_, b.sx, b.sy, b.qx, b.qy, inner_, meta_loss, second_order, rates_);
+      loss = loss.defined() ? loss + tl.meta_loss : tl.meta_loss;
+      adaptive += tl.adaptive_loss;
+    }
+    auto grads = torch::autograd::grad({loss}, params, {}, false, false, /*allow_unused=*/true);
+    clipGradients(grads, grad_clip);
+    adam.step(params, grads);
+    ++step;
+    const double tasks = p.get<int>("tasks_per_step");
+    meta_sum += loss.item<double>() / tasks;
+    adapt_sum += adaptive / tasks;
+    ++window;
+    if (step % log_every == 0 || step == steps_this_run) {
+      last_meta = meta_sum / window;
+      last_adapt = adapt_sum / window;
+      curve.add(double(step), {last_meta, last_adapt, std::numeric_limits<double>::quiet_NaN()});
+      meta_sum = adapt_sum = 0;
+      window = 0;
+    }
+    if ((validate_every > 0 && step % validate_every == 0) || step == steps_this_run) {
+      last_val = validate();
+      curve.add(double(step), {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(), last_val});
+      spdlog::info("step {}: validation success {:.1f}% on {} held-out tasks", step, 100.0 * last_val, val_tasks.size());
+    }
+    if (step % checkpoint_every == 0 || step == steps_this_run) {
+      saveCheckpoint(last_path, true);
+      curve.writeCsv(csv_path);
+      curve.writePng(png_path, meta["variant"] + " meta-training");
+    }
+    char extra[160];
+    std::snprintf(extra, sizeof extra, "meta %.4f adaptive %.4f val %.1f%%", last_meta, last_adapt, 100.0 * last_val);
+    progress.update(step - first_step, extra);
+  }
+  progress.finish();
+  TrainingSummary s;
+  s.steps = step;
+  if (step >= total_steps) {
+    saveCheckpoint(final_path, false);
+    s.final_checkpoint = final_path;
+  } else {
+    s.final_checkpoint = last_path;
+  }
+  s.loss_csv = csv_path;
+  s.loss_png = png_path;
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  char msg[200];
+  std::snprintf(msg, sizeof msg, "%zu/%zu steps; validation success %.1f%% on %zu held-out tasks", step, total_steps,
+                100.0 * last_val, val_tasks.size());
+  s.message = msg;
+  reset();
+  return s;
+}
+
+}  // namespace fewgrasp::igml

@@ -1,0 +1,169 @@
+// Torch utilities shared by the learned policies: input tensors, checkpoints, loss curves.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/learning/checkpoint.h"
+#include "fewgrasp/learning/loss_curve.h"
+#include "fewgrasp/learning/tensor.h"
+
+namespace fs = std::filesystem;
+using namespace fewgrasp;
+using namespace fewgrasp::learning;
+using ::testing::HasSubstr;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(FEWGRASP_BINARY_DIR) / "test_scratch" / "learning";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+RgbdImage tinyImage() {
+  RgbdImage im;
+  im.rgb = cv::Mat(2, 3, CV_8UC3, cv::Scalar(0, 0, 0));
+  im.rgb.at<cv::Vec3b>(1, 2) = cv::Vec3b(255, 51, 0);
+  im.depth = cv::Mat(2, 3, CV_32FC1, cv::Scalar(0.7f));
+  im.depth.at<float>(0, 1) = 0.35f;
+  PinholeIntrinsics k{100, 100, 1.5, 1, 3, 2};
+  im.camera = CameraModel(k, Eigen::Isometry3d::Identity());
+  return im;
+}
+
+std::string expectThrowMessage(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected InputError";
+  return "";
+}
+
+}  // namespace
+
+TEST(ImageToTensor, ScalesRgbBy255AndDepthMillimetresBy700InRgbdOrder) {
+  const torch::Tensor t = imageToTensor(tinyImage(), InputChannels::Rgbd);
+  ASSERT_EQ(t.sizes(), (std::vector<int64_t>{4, 2, 3}));
+  EXPECT_FLOAT_EQ(t[0][1][2].item<float>(), 1.0f);
+  EXPECT_FLOAT_EQ(t[1][1][2].item<float>(), 0.2f);
+  EXPECT_FLOAT_EQ(t[2][1][2].item<float>(), 0.0f);
+  EXPECT_NEAR(t[3][0][0].item<float>(), 1.0f, 1e-6);   // 700 mm
+  EXPECT_NEAR(t[3][0][1].item<float>(), 0.5f, 1e-6);   // 350 mm
+  EXPECT_EQ(imageToTensor(tinyImage(), InputChannels::Rgb).size(0), 3);
+}
+
+TEST(ImageToTensor, RejectsUnknownChannelNames) {
+  EXPECT_THAT(expectThrowMessage([] { parseInputChannels("bgr"); }), HasSubstr("'bgr'"));
+}
+
+TEST(Checkpoint, RoundTripKeepsTensorsNamesAndMetadata) {
+  Checkpoint c;
+  c.metadata = {{"backbone", "compact"}, {"config", "a: 1\nb: [2, 3]\n"}};
+  c.tensors = {{"head.conv1.weight", torch::arange(6, torch::kFloat32).reshape({2, 3})},
+               {"b.conv1.bias", torch::tensor({-1.5f})}};
+  const fs::path file = scratch("round_trip.pt");
+  saveCheckpoint(file, c);
+  const Checkpoint r = loadCheckpoint(file);
+  EXPECT_EQ(r.metadata, c.metadata);
+  ASSERT_EQ(r.tensors.size(), 2u);
+  EXPECT_EQ(r.tensors[0].first, "head.conv1.weight");
+  EXPECT_TRUE(torch::equal(r.tensors[0].second, c.tensors[0].second));
+  EXPECT_TRUE(torch::equal(r.tensor("b.conv1.bias"), c.tensors[1].second));
+  for (const auto& e : fs::directory_iterator(file.parent_path()))
+    EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr(".tmp"))) << "temporary file left behind";
+}
+
+TEST(Checkpoint, MetadataMismatchNamesFileKeyAndBothValues) {
+  Checkpoint c;
+  c.metadata = {{"backbone", "compact"}};
+  const std::string msg = expectThrowMessage(
+      [&] { requireMetadata(c, "model.pt", {{"backbone", "resnet50_40"}, {"input", "rgbd"}}); });
+  EXPECT_THAT(msg, HasSubstr("model.pt"));
+  EXPECT_THAT(msg, HasSubstr("backbone = 'compact'"));
+  EXPECT_THAT(msg, HasSubstr("'resnet50_40'"));
+  EXPECT_THAT(msg, HasSubstr("no 'input'"));
+}
+
+TEST(Checkpoint, ShapeMismatchNamesTensorAndShapes) {
+  Checkpoint c;
+  c.tensors = {{"w", torch::zeros({3, 4})}};
+  NamedTensors into = {{"w", torch::zeros({3, 5})}};
+  const std::string msg = expectThrowMessage([&] { copyTensorsInto(c, "m.pt", into); });
+  EXPECT_THAT(msg, HasSubstr("'w'"));
+  EXPECT_THAT(msg, HasSubstr("[3, 4]"));
+  EXPECT_THAT(msg, HasSubstr("[3, 5]"));
+}
+
+TEST(Checkpoint, MissingAndUnexpectedTensorsAreListed) {
+  Checkpoint c;
+  c.tensors = {{"a", torch::zeros({1})}, {"adam.m.0", torch::zeros({1})}, {"extra", torch::zeros({1})}};
+  NamedTensors into = {{"a", torch::ones({1})}, {"b", torch::ones({1})}};
+  const std::string msg = expectThrowMessage([&] { copyTensorsInto(c, "m.pt", into, {"adam."}); });
+  EXPECT_THAT(msg, HasSubstr("missing tensors: b"));
+  EXPECT_THAT(msg, HasSubstr("unexpected tensors: extra"));
+}
+
+TEST(Checkpoint, CopyWritesValuesInPlace) {
+  Checkpoint c;
+  c.tensors = {{"a", torch::full({2}, 3.0f)}};
+  torch::Tensor target = torch::zeros({2});
+  NamedTensors into = {{"a", target}};
+  copyTensorsInto(c, "m.pt", into);
+  EXPECT_TRUE(torch::equal(target, torch::full({2}, 3.0f)));
+}
+
+TEST(Checkpoint, NonCheckpointFileIsAnInputErrorNamingTheFile) {
+  const fs::path file = scratch("not_a_checkpoint.pt");
+  { std::ofstream(file) << "hello"; }
+  EXPECT_THAT(expectThrowMessage([&] { loadCheckpoint(file); }), HasSubstr(file.string()));
+  EXPECT_THAT(expectThrowMessage([&] { loadCheckpoint(scratch("absent.pt")); }), HasSubstr("does not exist"));
+}
+
+TEST(LossCurve, CsvRoundTripKeepsUnmeasuredValuesEmpty) {
+  LossCurve curve({"meta", "val"});
+  curve.add(10, {0.5, std::numeric_limits<double>::quiet_NaN()});
+  curve.add(20, {0.25, 0.75});
+  EXPECT_EQ(curve.toCsv(), "step,meta,val\n10,0.5,\n20,0.25,0.75\n");
+  const fs::path file = scratch("curve.csv");
+  curve.writeCsv(file);
+  const LossCurve r = LossCurve::readCsv(file);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_TRUE(std::isnan(r.value(0, 1)));
+  EXPECT_DOUBLE_EQ(r.value(1, 1), 0.75);
+  LossCurve t = r;
+  t.truncateAfter(15);
+  EXPECT_EQ(t.size(), 1u);
+}
+
+TEST(LossCurve, MalformedCsvNamesFileAndLine) {
+  const fs::path file = scratch("bad_curve.csv");
+  { std::ofstream(file) << "step,meta\n1,0.5\n2,abc\n"; }
+  EXPECT_THAT(expectThrowMessage([&] { LossCurve::readCsv(file); }), HasSubstr("bad_curve.csv:3"));
+}
+
+TEST(LossCurve, PngIsAPlotWithDrawnCurves) {
+  LossCurve curve({"meta"});
+  for (int i = 1; i <= 50; ++i) curve.add(i, {1.0 / i});
+  const fs::path file = scratch("curve.png");
+  curve.writePng(file, "test");
+  const cv::Mat img = cv::imread(file.string());
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, 900);
+  // The curve colour (31, 119, 180 in RGB = 180, 119, 31 in OpenCV's BGR) appears.
+  int coloured = 0;
+  for (int v = 0; v < img.rows; ++v)
+    for (int u = 0; u < img.cols; ++u) {
+      const auto p = img.at<cv::Vec3b>(v, u);
+      coloured += (std::abs(p[0] - 180) < 30 && std::abs(p[1] - 119) < 30 && std::abs(p[2] - 31) < 30);
+    }
+  EXPECT_GT(coloured, 100);
+}

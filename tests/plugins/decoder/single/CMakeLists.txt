@@ -1,0 +1,3 @@
+fewgrasp_add_test(test_single_decoder
+  SOURCES single_decoder_test.cpp ${PROJECT_SOURCE_DIR}/plugins/decoder/single/single_decoder.cpp)
+target_include_directories(test_single_decoder PRIVATE ${PROJECT_SOURCE_DIR}/plugins/decoder/single)

@@ -1,0 +1,113 @@
+// The `single` decoder: three-step inference, threshold, several instances with suppression.
+#include <gtest/gtest.h>
+
+#include "fewgrasp/core/error.h"
+#include "single_decoder.h"
+
+using namespace fewgrasp;
+
+namespace {
+
+GraspMaps emptyMaps(int branches = 2) {
+  GraspMaps m;
+  m.image_size = cv::Size(448, 448);
+  for (int b = 0; b < branches; ++b) {
+    std::vector<cv::Mat> ch;
+    for (int c = 0; c < 9; ++c) ch.push_back(cv::Mat(28, 28, CV_32FC1, cv::Scalar(0.05f)));
+    m.branches.push_back(ch);
+  }
+  return m;
+}
+
+/// Puts a grasp primitive at a cell: orientation bin and width class at `value`.
+void put(GraspMaps& m, int b, int row, int col, int bin, int width_class, float value) {
+  m.branches[b][bin].at<float>(row, col) = value;
+  m.branches[b][6 + width_class].at<float>(row, col) = value;
+}
+
+RgbdImage scene() {
+  RgbdImage im;
+  im.rgb = cv::Mat(448, 448, CV_8UC3, cv::Scalar(100, 100, 100));
+  im.depth = cv::Mat(448, 448, CV_32FC1, cv::Scalar(0.5f));
+  PinholeIntrinsics k{560, 560, 224, 224, 448, 448};
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  im.camera = CameraModel(k, T);
+  return im;
+}
+
+decoders::SingleDecoder make(double threshold, int max_instances, double nms = 3.0) {
+  plugin::Params p = plugin::Params::defaults(decoders::SingleDecoder::schema());
+  p.set("threshold", threshold);
+  p.set("max_instances", std::int64_t(max_instances));
+  p.set("min_distance_cells", nms);
+  return decoders::SingleDecoder(p);
+}
+
+}  // namespace
+
+TEST(SingleDecoder, ReadsLocationOrientationWidthAndScoreOfTheBestCell) {
+  GraspMaps m = emptyMaps();
+  put(m, 0, 10, 20, 3, 1, 0.9f);   // o1: 90 degrees, 64 px at cell (10, 20)
+  put(m, 1, 5, 6, 1, 2, 0.7f);     // o2: 30 degrees, 96 px
+  const auto grasps = make(0.0, 1).decode(m, scene());
+  ASSERT_EQ(grasps.size(), 2u);
+  EXPECT_EQ(grasps[0].branch, 0);
+  EXPECT_DOUBLE_EQ(grasps[0].pixel.x, 20.5 * 16);
+  EXPECT_DOUBLE_EQ(grasps[0].pixel.y, 10.5 * 16);
+  EXPECT_DOUBLE_EQ(grasps[0].pixel.angle_deg, 90);
+  EXPECT_DOUBLE_EQ(grasps[0].pixel.width_px, 64);
+  EXPECT_NEAR(grasps[0].pixel.score, 0.9, 1e-6);
+  EXPECT_EQ(grasps[1].branch, 1);
+  EXPECT_DOUBLE_EQ(grasps[1].pixel.angle_deg, 30);
+  EXPECT_DOUBLE_EQ(grasps[1].pixel.width_px, 96);
+  // Robot frame through the camera: identity pose, so z is the depth and x follows u.
+  EXPECT_NEAR(grasps[0].robot.position.z(), 0.5, 1e-9);
+  EXPECT_NEAR(grasps[0].robot.position.x(), (20.5 * 16 - 224) / 560.0 * 0.5, 1e-9);
+  EXPECT_NEAR(grasps[0].robot.width_m, 64 / 560.0 * 0.5, 1e-9);
+}
+
+TEST(SingleDecoder, ConfidenceAveragesTheOrientationAndWidthMaxima) {
+  GraspMaps m = emptyMaps(1);
+  m.branches[0][2].at<float>(3, 3) = 1.0f;  // strong orientation, weak width
+  m.branches[0][7].at<float>(3, 3) = 0.2f;
+  m.branches[0][4].at<float>(8, 8) = 0.65f; // both moderate: 0.65 > (1.0 + 0.2) / 2
+  m.branches[0][6].at<float>(8, 8) = 0.65f;
+  const auto g = make(0.0, 1).decode(m, scene());
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_DOUBLE_EQ(g[0].pixel.x, 8.5 * 16);
+  EXPECT_DOUBLE_EQ(g[0].pixel.angle_deg, 120);
+}
+
+TEST(SingleDecoder, ThresholdSkipsBranchesBelowIt) {
+  GraspMaps m = emptyMaps();
+  put(m, 0, 10, 20, 3, 1, 0.85f);
+  put(m, 1, 5, 6, 1, 2, 0.6f);
+  const auto grasps = make(0.8, 1).decode(m, scene());
+  ASSERT_EQ(grasps.size(), 1u);
+  EXPECT_EQ(grasps[0].branch, 0);
+}
+
+TEST(SingleDecoder, SeveralInstancesArePeaksBestFirstWithSuppression) {
+  GraspMaps m = emptyMaps(1);
+  put(m, 0, 5, 5, 0, 0, 0.95f);
+  put(m, 0, 5, 6, 0, 0, 0.9f);    // neighbour of the first: not a local maximum
+  put(m, 0, 5, 7, 0, 0, 0.92f);   // local max but within 3 cells of the best: suppressed
+  put(m, 0, 20, 20, 2, 1, 0.85f);
+  put(m, 0, 12, 3, 2, 1, 0.82f);
+  put(m, 0, 25, 3, 2, 1, 0.5f);   // below threshold
+  const auto grasps = make(0.8, 10, 3.0).decode(m, scene());
+  ASSERT_EQ(grasps.size(), 3u);
+  EXPECT_NEAR(grasps[0].pixel.score, 0.95, 1e-6);
+  EXPECT_NEAR(grasps[1].pixel.score, 0.85, 1e-6);
+  EXPECT_NEAR(grasps[2].pixel.score, 0.82, 1e-6);
+  // Without suppression the 0.92 peak two cells away is kept.
+  EXPECT_EQ(make(0.8, 10, 0.0).decode(m, scene()).size(), 4u);
+  // max_instances caps the count.
+  EXPECT_EQ(make(0.8, 2, 3.0).decode(m, scene()).size(), 2u);
+}
+
+TEST(SingleDecoder, RefusesQualityAngleWidthMaps) {
+  GraspMaps m = emptyMaps(1);
+  m.encoding = MapEncoding::QualityAngleWidth;
+  EXPECT_THROW(make(0.0, 1).decode(m, scene()), UsageError);
+}
