@@ -89,7 +89,7 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
   std::set<std::string> picked_ids, placed_ids;
   std::map<std::string, int> outcomes;
   int tries = 0, attempts = 0, true_picks = 0, false_picks = 0, repicks = 0, plan_failures = 0, in_row = 0, frames = 0;
-  std::string stop = "attempt limit reached";
+  std::string stop = "attempt limit reached", last_failure;
   std::vector<std::string> frame_paths;
   auto frame = [&](const RgbdImage& view, const DecodedGrasp& g, const cv::Scalar& colour, const std::string& what) {
     if (frames >= frames_) return;
@@ -143,7 +143,7 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
                                           plan->failed_leg.empty() ? "" : ", leg " + plan->failed_leg, plan->reason);
       ++outcomes["plan_" + planning::toString(plan->status)];
       frame(per.view, *g, kColourFailure, why);
-      stop = why;
+      last_failure = why;
       if (++in_row >= max_failures_) break;
       continue;
     }
@@ -154,8 +154,8 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
     if (!out.held()) {
       failed_px.push_back(g_px);
       frame(per.view, *g, kColourFailure, toString(out.status) + ": " + out.reason);
-      stop = "last grasp: " + out.reason;
-      if (++in_row >= max_failures_) { stop = fmt::format("{} failed grasps in a row; {}", in_row, stop); break; }
+      last_failure = toString(out.status) + ": " + out.reason;
+      if (++in_row >= max_failures_) { stop = fmt::format("{} failed grasps in a row", in_row); break; }
       continue;
     }
     in_row = 0;
@@ -177,7 +177,7 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
     if (correct && placed_ok) placed_ids.insert(model->id);
     frame(per.view, *g, correct ? kColourSuccess : kColourTarget,
           fmt::format("{} {} ({}), {}", correct ? "picked" : "WRONG object", model->id, out.part, where));
-    stop = "attempt limit reached";
+    last_failure.clear();
   }
   if (frames_ > 0) {
     cv::Mat end = w.observe().rgb.clone();
@@ -207,8 +207,9 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
                {"placed", double(placed_ids.size())}, {"repicks", double(repicks)},
                {"plan_failures", double(plan_failures)}};
   for (const auto& [k, v] : outcomes) r.metrics.emplace_back("grasp_" + k, double(v));
-  r.message = fmt::format("{}/{} targets picked, {} placed, {} wrong, {} attempts; stopped: {}", true_picks, targets,
-                          placed_ids.size(), false_picks, attempts, stop);
+  r.message = fmt::format("{}/{} targets picked, {} placed, {} wrong, {} attempts; stopped: {}{}", true_picks, targets,
+                          placed_ids.size(), false_picks, attempts, stop,
+                          last_failure.empty() ? "" : "; last failure: " + last_failure);
   return r;
 }
 

@@ -1,0 +1,153 @@
+// The pick executor over hand-built scenes, with preset decoded grasps so each test controls
+// exactly what the robot "sees".
+#include <gtest/gtest.h>
+
+#include "executor_doubles.h"
+#include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/execution/placement.h"
+#include "pick/pick_executor.h"
+#include "test_objects.h"
+
+using namespace fewgrasp;
+using namespace fewgrasp::execution;
+using namespace fewgrasp::execution::test;
+
+namespace {
+
+constexpr double kAcrossX = M_PI / 2;
+
+// A 80 x 30 x 20 mm block (o1) at (0.40, 0.08), a distractor, and the box (o2) at (0.50, -0.08).
+world::Scene pickScene() {
+  world::Scene s;
+  s.add(block("target", 0.08, 0.03, 0.02), {0.40, 0.08, 0.0, 0.0});
+  s.add(block("distractor", 0.06, 0.03, 0.02), {0.33, -0.05, 0.0, 0.0});
+  s.add(box("bin"), {0.50, -0.08, 0.0, 0.0});
+  return s;
+}
+
+DecodedGrasp targetGrasp(double score = 0.95) { return decoded(0, 0.40, 0.08, 0.02, kAcrossX, 0.035, score); }
+// Across the box's far wall (its +y wall, 6 mm thick, centred 42 mm from the box centre).
+DecodedGrasp boxGrasp() { return decoded(1, 0.50, -0.08 + 0.042, 0.045, kAcrossX, 0.028, 0.9); }
+
+plugin::Params params(std::vector<std::pair<std::string, plugin::ParamValue>> changes) {
+  plugin::Params p = plugin::Params::defaults(pick::PickExecutor::schema());
+  p.set("frames", std::int64_t(2));
+  for (auto& [k, v] : changes) p.set(k, v);
+  return p;
+}
+
+struct PickRun {
+  EpisodeResult result;
+  std::unique_ptr<world::SyntheticEnvironment> env;
+  std::filesystem::path dir;
+};
+
+PickRun runPick(const std::vector<DecodedGrasp>& grasps, MotionPlanner* planner, const plugin::Params& p,
+        const std::string& name, world::Scene scene = pickScene()) {
+  PickRun r;
+  r.env = episode(std::move(scene), "target", "bin");
+  r.dir = reportDir(name);
+  NullPolicy policy;
+  PresetDecoder decoder;
+  decoder.grasps = grasps;
+  Report report(r.dir);
+  pick::PickExecutor ex(p);
+  ExecutionContext ctx{*r.env, policy, decoder, planner, report, 7, 0};
+  r.result = ex.run(ctx);
+  return r;
+}
+
+}  // namespace
+
+TEST(PickExecutor, PicksTheTargetIntoTheContainerItFindsInTheDepthImage) {
+  const PickRun r = runPick({targetGrasp(), boxGrasp()}, nullptr, params({}), "into_box");
+  EXPECT_TRUE(r.result.success) << r.result.message;
+  EXPECT_EQ(metric(r.result, "true_picks"), 1);
+  EXPECT_EQ(metric(r.result, "false_picks"), 0);
+  EXPECT_EQ(metric(r.result, "placed"), 1);
+  const world::Scene& s = r.env->scene();
+  const int t = s.find("target"), b = s.find("bin");
+  ASSERT_GE(t, 0);
+  EXPECT_EQ(containment(s, std::size_t(b), std::size_t(t)), Containment::Inside);
+  const std::string pr = readTextFile(r.dir / "precision_recall.csv");
+  EXPECT_NE(pr.find("1,1,0,1,1,1.0000,1.0000"), std::string::npos) << pr;
+  EXPECT_TRUE(std::filesystem::exists(r.dir / "figures" / "pick_e000_00.png"));
+}
+
+TEST(PickExecutor, AFailedPlanIsReportedWithItsReasonAndLeavesTheSceneUnchanged) {
+  FailingPlanner planner;
+  const world::Scene before = pickScene();
+  const PickRun r = runPick({targetGrasp(), boxGrasp()}, &planner, params({}), "plan_fails");
+  EXPECT_FALSE(r.result.success);
+  EXPECT_NE(r.result.message.find("no IK"), std::string::npos) << r.result.message;
+  EXPECT_NE(r.result.message.find("beyond the arm's reach"), std::string::npos) << r.result.message;
+  EXPECT_EQ(metric(r.result, "attempts"), 0);
+  EXPECT_EQ(metric(r.result, "plan_failures"), 1);
+  ASSERT_EQ(planner.requests.size(), 1u);
+  EXPECT_NEAR(planner.requests[0].grasp.position.x(), 0.40, 1e-9);
+  ASSERT_TRUE(planner.requests[0].place.has_value());
+  EXPECT_NEAR(planner.requests[0].place->x(), 0.50, 0.01);  // the box's inside, found from depth
+  EXPECT_NEAR(planner.requests[0].place->y(), -0.08, 0.01);
+  const world::Scene& s = r.env->scene();
+  ASSERT_EQ(s.objects.size(), before.objects.size());
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    EXPECT_EQ(s.objects[i].model->id, before.objects[i].model->id);
+    EXPECT_DOUBLE_EQ(s.objects[i].pose.x, before.objects[i].pose.x);
+    EXPECT_DOUBLE_EQ(s.objects[i].pose.y, before.objects[i].pose.y);
+    EXPECT_DOUBLE_EQ(s.objects[i].pose.base_z, before.objects[i].pose.base_z);
+  }
+}
+
+TEST(PickExecutor, AnAcceptedPlanIsExecuted) {
+  AcceptingPlanner planner;
+  const PickRun r = runPick({targetGrasp(), boxGrasp()}, &planner, params({}), "plan_ok");
+  EXPECT_TRUE(r.result.success) << r.result.message;
+  EXPECT_GE(planner.requests.size(), 1u);
+}
+
+TEST(PickExecutor, LiftingTheWrongObjectLowersPrecision) {
+  const DecodedGrasp wrong = decoded(0, 0.33, -0.05, 0.02, kAcrossX, 0.035, 0.9);
+  const PickRun r = runPick({wrong, boxGrasp()}, nullptr, params({}), "wrong");
+  EXPECT_FALSE(r.result.success);
+  EXPECT_EQ(metric(r.result, "true_picks"), 0);
+  EXPECT_EQ(metric(r.result, "false_picks"), 1);
+  EXPECT_EQ(r.env->scene().find("target"), 0);  // the target is still where it was
+}
+
+TEST(PickExecutor, GraspsBelowTheThresholdAreNotExecuted) {
+  const PickRun r = runPick({targetGrasp(0.79), boxGrasp()}, nullptr, params({}), "threshold");
+  EXPECT_FALSE(r.result.success);
+  EXPECT_EQ(metric(r.result, "attempts"), 0);
+  EXPECT_NE(r.result.message.find("threshold 0.80"), std::string::npos) << r.result.message;
+  const PickRun lower = runPick({targetGrasp(0.79), boxGrasp()}, nullptr, params({{"threshold", 0.7}}), "threshold_low");
+  EXPECT_EQ(metric(lower.result, "true_picks"), 1);
+}
+
+TEST(PickExecutor, APhysicalFailureIsCountedByCauseAndNotRepeatedOnTheSameSpot) {
+  // Decoded too narrow for the block: the fingers land on it (and the margin does not help).
+  DecodedGrasp narrow = targetGrasp();
+  narrow.robot.width_m = 0.015;
+  const PickRun r = runPick({narrow, boxGrasp()}, nullptr, params({{"opening_margin_m", 0.0}}), "narrow");
+  EXPECT_FALSE(r.result.success);
+  EXPECT_EQ(metric(r.result, "grasp_too_narrow"), 1);
+  EXPECT_EQ(metric(r.result, "attempts"), 1);  // excluded afterwards: nothing else to try
+  EXPECT_EQ(r.env->scene().find("target"), 0);
+}
+
+TEST(PickExecutor, IntoTheBinWithIndiscriminateTargets) {
+  const DecodedGrasp other = decoded(0, 0.33, -0.05, 0.02, kAcrossX, 0.035, 0.85);
+  const PickRun r = runPick({targetGrasp(), other}, nullptr,
+                    params({{"place", std::string("bin")}, {"targets", std::string("any")}, {"adapt", false}}), "bin");
+  // Both blocks are lifted (the box is too wide for the gripper and is never decoded here).
+  EXPECT_EQ(metric(r.result, "true_picks"), 2);
+  EXPECT_EQ(metric(r.result, "false_picks"), 0);
+  const world::Scene& s = r.env->scene();
+  const auto& t = s.objects[std::size_t(s.find("target"))].pose;
+  EXPECT_LT(t.y, -0.3);  // in the bin beside the table
+}
+
+TEST(PickExecutor, BadParametersAreInputErrors) {
+  EXPECT_THROW(pick::PickExecutor(params({{"bin_xy", std::vector<double>{0.4}}})), InputError);
+  EXPECT_THROW(pick::PickExecutor(params({{"container_branch", std::int64_t(0)}})), InputError);
+}
