@@ -15,6 +15,7 @@ namespace {
 
 struct BroadphaseData {
   const collision::CollisionWorld* world = nullptr;
+  const fcl::CollisionObjectd* robot = nullptr;
   std::size_t shape = 0;
   bool hit = false;
   std::size_t obstacle = 0;
@@ -23,9 +24,9 @@ struct BroadphaseData {
 /// Called by the broadphase for each obstacle whose AABB overlaps the robot shape's.
 bool narrowPhase(fcl::CollisionObjectd* robot_obj, fcl::CollisionObjectd* obstacle_obj, void* raw) {
   auto* d = static_cast<BroadphaseData*>(raw);
-  // The manager holds the obstacles; which argument is ours is not promised, so check both.
-  fcl::CollisionObjectd* obstacle = obstacle_obj->getUserData() ? obstacle_obj : robot_obj;
-  fcl::CollisionObjectd* robot = obstacle == obstacle_obj ? robot_obj : obstacle_obj;
+  // The manager holds the obstacles; which argument is the query is not promised.
+  fcl::CollisionObjectd* robot = robot_obj == d->robot ? robot_obj : obstacle_obj;
+  fcl::CollisionObjectd* obstacle = robot == robot_obj ? obstacle_obj : robot_obj;
   const std::size_t o = reinterpret_cast<std::size_t>(obstacle->getUserData()) - 1;
   if (d->world->allowedContact(d->shape, o)) return false;
   fcl::CollisionRequestd request;
@@ -92,6 +93,7 @@ bool DenseValidator::stateValid(const ArmJoints& q, double opening, const Scene&
     BroadphaseData d;
     d.world = &world;
     d.shape = s;
+    d.robot = robot_objs[s].get();
     // collide() on a const manager is not offered by FCL; the tree is not modified by it.
     const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(scene.manager).collide(robot_objs[s].get(), &d, narrowPhase);
     if (d.hit) {

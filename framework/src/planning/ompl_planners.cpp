@@ -90,14 +90,16 @@ const std::vector<std::string>& geometricPlannerNames() {
   return names;
 }
 
+void checkPlannerName(const std::string& name) {
+  if (allocators().count(name)) return;
+  std::string all;
+  for (const auto& n : geometricPlannerNames()) all += (all.empty() ? "" : ", ") + n;
+  throw InputError("OMPL planner '" + name + "' is unknown; expected one of: " + all);
+}
+
 ompl::base::PlannerPtr allocateGeometricPlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si) {
-  const auto it = allocators().find(name);
-  if (it == allocators().end()) {
-    std::string all;
-    for (const auto& n : geometricPlannerNames()) all += (all.empty() ? "" : ", ") + n;
-    throw InputError("OMPL planner '" + name + "' is unknown; expected one of: " + all);
-  }
-  return it->second(si);
+  checkPlannerName(name);
+  return allocators().at(name)(si);
 }
 
 }  // namespace fewgrasp::planning

@@ -120,7 +120,7 @@ void PlannerSettings::validate() const {
     s << "planner setting " << key << " = " << value << "; expected " << constraint;
     throw InputError(s.str());
   };
-  allocateGeometricPlanner(planner, nullptr ? nullptr : ob::SpaceInformationPtr());  // name check only
+  checkPlannerName(planner);
   if (!(timeout > 0)) fail("timeout", timeout, "> 0 s");
   if (!(validity_resolution > 0 && validity_resolution <= 1)) fail("validity_resolution", validity_resolution, "in (0, 1]");
   if (!(simplify_time >= 0)) fail("simplify_time", simplify_time, ">= 0 s");

@@ -12,9 +12,12 @@ namespace fewgrasp::planning {
 /// The trajectory model: joints move linearly between waypoints at constant velocity
 /// v_k = dq_k / dt_k; acceleration at waypoint i is the finite difference
 /// (v_i - v_{i-1}) / ((dt_{i-1} + dt_i) / 2), with v = 0 before the first and after the last
-/// waypoint. Both stay within the limits (checked by checkDynamics). Segment durations start
-/// at the velocity bound and are stretched where acceleration is exceeded; paths should be
-/// dense (see densify) so that speeding up and slowing down spread over several segments.
+/// waypoint. Both stay within the limits (checked by checkDynamics). The schedule is a
+/// path-speed profile (one unit of path per segment, uniform path acceleration inside a
+/// segment) from a forward pass (speed up from rest) and a backward pass (slow to rest), with
+/// half the acceleration limit for speeding up and half for direction changes at waypoints;
+/// a final uniform slow-down removes what the discrete check would still flag. Paths should be
+/// dense (see densify) so that speeding up and slowing down spread over many segments.
 /// `openings` gives the gripper opening per waypoint (or one value for all).
 LegTrajectory timeParameterize(const std::string& name, const std::vector<ArmJoints>& path,
                                const std::vector<double>& openings, const ArmJoints& max_velocity,

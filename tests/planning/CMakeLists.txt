@@ -1,0 +1,1 @@
+fewgrasp_add_test(test_planning SOURCES time_parameterization_test.cpp pick_place_planner_test.cpp dense_validator_test.cpp)

@@ -1,0 +1,189 @@
+// The planning service: full pick and place in free and cluttered scenes, typed failures.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/planning/box_scene.h"
+#include "fewgrasp/planning/dense_validator.h"
+#include "fewgrasp/planning/pick_place_planner.h"
+
+using namespace fewgrasp;
+using namespace fewgrasp::planning;
+
+namespace {
+
+std::shared_ptr<const robot::RobotConfig> cell() {
+  static const auto c = std::make_shared<const robot::RobotConfig>(
+      robot::RobotConfig::load(robot::RobotConfig::defaultUr5File()));
+  return c;
+}
+
+const PickPlacePlanner& planner() {
+  static const PickPlacePlanner p(cell(), PlannerSettings{});
+  return p;
+}
+
+InstanceGrasp graspAt(double x, double y, double z, double yaw = 0.3, double width = 0.04) {
+  InstanceGrasp g;
+  g.position = {x, y, z};
+  g.yaw_rad = yaw;
+  g.width_m = width;
+  return g;
+}
+
+/// Every leg valid for the independent validator, and each leg starts where the last ended.
+void expectValid(const PickPlacePlan& plan, const RgbdImage* scene, const InstanceGrasp& grasp) {
+  ASSERT_TRUE(plan.ok()) << toString(plan.status) << ": " << plan.reason;
+  const PickPlacePlanner& p = planner();
+  const collision::CollisionWorld before = p.sceneWorld(scene);
+  InstanceGrasp held = grasp;
+  // The planner may have turned the grasp by pi (same grasp for a parallel gripper).
+  const Eigen::Isometry3d tcp = robot::tcpPose(*cell()->model, plan.legs[1].points.back().q);
+  held.yaw_rad = std::atan2(tcp.linear()(1, 0), tcp.linear()(0, 0));
+  const collision::CollisionWorld after = p.sceneWorld(scene, &held);
+  const DenseValidator v(before);
+  bool grasped = false;
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    const LegTrajectory& leg = plan.legs[i];
+    if (leg.name == "close") grasped = true;
+    const ValidationResult r = v.validateLeg(leg, grasped ? after : before);
+    EXPECT_TRUE(r.valid) << r.reason;
+    if (i > 0) {
+      EXPECT_LT((leg.points.front().q - plan.legs[i - 1].points.back().q).norm(), 1e-9) << leg.name;
+      EXPECT_NEAR(leg.points.front().opening, plan.legs[i - 1].points.back().opening, 1e-12) << leg.name;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(PickPlacePlanner, FullPickAndPlaceOnAnEmptyTable) {
+  PickPlaceRequest req;
+  req.grasp = graspAt(0.45, 0.05, 0.03);
+  const PickPlacePlan plan = planner().plan(req);
+  ASSERT_TRUE(plan.ok()) << plan.reason;
+  std::vector<std::string> names;
+  for (const auto& l : plan.legs) names.push_back(l.name);
+  EXPECT_THAT(names, ::testing::ElementsAre("approach", "descend", "close", "lift", "transport", "place", "release"));
+  expectValid(plan, nullptr, req.grasp);
+  // The descent ends at the grasp: TCP on the point, tool z down, closing axis at the yaw.
+  const Eigen::Isometry3d tcp = robot::tcpPose(*cell()->model, plan.legs[1].points.back().q);
+  EXPECT_LT((tcp.translation() - req.grasp.position).norm(), 1e-9);
+  EXPECT_NEAR(tcp.linear()(2, 2), -1.0, 1e-9);
+  const double yaw = std::atan2(tcp.linear()(1, 0), tcp.linear()(0, 0));
+  EXPECT_LT(std::abs(std::sin(yaw - req.grasp.yaw_rad)), 1e-9);
+  // Descent is a straight vertical line.
+  for (const auto& p : plan.legs[1].points) {
+    const Eigen::Vector3d t = robot::tcpPose(*cell()->model, p.q).translation();
+    EXPECT_LT((t.head<2>() - req.grasp.position.head<2>()).norm(), 1e-6);
+  }
+  // Released above the bin.
+  const Eigen::Vector3d release = robot::tcpPose(*cell()->model, plan.legs.back().points.back().q).translation();
+  EXPECT_LT((release.head<2>() - cell()->bin.centre.head<2>()).norm(), 1e-6);
+  EXPECT_GT(plan.tcp_path_length, 0.5);
+  EXPECT_NEAR(plan.legs[2].points.back().opening, 0.04, 1e-12);
+}
+
+TEST(PickPlacePlanner, GraspsBetweenBoxesInAClutteredScene) {
+  Rng rng(5);
+  const auto boxes = generateBoxScene(rng, *cell());
+  ASSERT_GE(boxes.size(), 4u);
+  const RgbdImage image = renderBoxes(boxes, cell()->camera);
+  int planned = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    PickPlaceRequest req;
+    req.grasp = graspAcross(boxes[i]);
+    req.scene = &image;
+    req.seed = i;
+    const PickPlacePlan plan = planner().plan(req);
+    if (plan.status == PlanningStatus::NoIk) continue;
+    expectValid(plan, &image, req.grasp);
+    ++planned;
+  }
+  EXPECT_GT(planned, 0);
+}
+
+TEST(PickPlacePlanner, SameSeedGivesTheSamePlan) {
+  Rng rng(8);
+  const auto boxes = generateBoxScene(rng, *cell());
+  const RgbdImage image = renderBoxes(boxes, cell()->camera);
+  PickPlaceRequest req;
+  req.grasp = graspAcross(boxes[0]);
+  req.scene = &image;
+  req.seed = 99;
+  const PickPlacePlan a = planner().plan(req);
+  const PickPlacePlan b = planner().plan(req);
+  ASSERT_EQ(a.status, b.status);
+  ASSERT_EQ(a.legs.size(), b.legs.size());
+  for (std::size_t i = 0; i < a.legs.size(); ++i) {
+    ASSERT_EQ(a.legs[i].points.size(), b.legs[i].points.size()) << a.legs[i].name;
+    for (std::size_t k = 0; k < a.legs[i].points.size(); ++k)
+      EXPECT_EQ(a.legs[i].points[k].q, b.legs[i].points[k].q);
+  }
+}
+
+TEST(PickPlacePlanner, UnreachableGraspIsNoIk) {
+  PickPlaceRequest req;
+  req.grasp = graspAt(1.4, 0.0, 0.03);
+  const PickPlacePlan plan = planner().plan(req);
+  EXPECT_EQ(plan.status, PlanningStatus::NoIk);
+  EXPECT_THAT(plan.reason, ::testing::HasSubstr("no IK"));
+  EXPECT_TRUE(plan.legs.empty());
+}
+
+TEST(PickPlacePlanner, GraspWiderThanTheStrokeIsInvalid) {
+  PickPlaceRequest req;
+  req.grasp = graspAt(0.45, 0.0, 0.03, 0.0, 0.09);
+  const PickPlacePlan plan = planner().plan(req);
+  EXPECT_EQ(plan.status, PlanningStatus::InvalidRequest);
+  EXPECT_THAT(plan.reason, ::testing::HasSubstr("stroke"));
+}
+
+TEST(PickPlacePlanner, StartInCollisionIsReported) {
+  PickPlaceRequest req;
+  req.grasp = graspAt(0.45, 0.0, 0.03);
+  // TCP 2 cm into the table.
+  req.start = *planner().kinematics().nearest(planner().flangeFor(PickPlacePlanner::topDownTcp({0.4, 0.1, -0.02}, 0)),
+                                              cell()->home);
+  const PickPlacePlan plan = planner().plan(req);
+  EXPECT_EQ(plan.status, PlanningStatus::StartInCollision);
+  EXPECT_THAT(plan.reason, ::testing::HasSubstr("table"));
+}
+
+TEST(PickPlacePlanner, GraspInsideABlockIsGoalInCollisionOrBlockedDescent) {
+  // A wide block: the fingers cannot straddle it at this opening.
+  const auto block = collision::makeBox("block", {0.45, 0.0, 0.05}, {0.12, 0.12, 0.10});
+  const RgbdImage image = renderBoxes({block}, cell()->camera);
+  PickPlaceRequest req;
+  req.grasp = graspAt(0.45, 0.0, 0.08);
+  req.scene = &image;
+  const PickPlacePlan plan = planner().plan(req);
+  EXPECT_THAT(plan.status, ::testing::AnyOf(PlanningStatus::GoalInCollision, PlanningStatus::CartesianPathFailed));
+  EXPECT_FALSE(plan.reason.empty());
+}
+
+TEST(PickPlacePlanner, BadSettingNamesItsValueAndConstraint) {
+  PlannerSettings s;
+  s.validity_resolution = 0;
+  EXPECT_THROW(PickPlacePlanner p(cell(), s), InputError);
+  s = PlannerSettings{};
+  s.planner = "NoSuchPlanner";
+  try {
+    PickPlacePlanner p(cell(), s);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("'NoSuchPlanner' is unknown"));
+  }
+}
+
+TEST(PickPlacePlanner, AnyOmplPlannerByNameCanPlan) {
+  PlannerSettings s;
+  s.planner = "BiTRRT";
+  const PickPlacePlanner p(cell(), s);
+  PickPlaceRequest req;
+  req.grasp = graspAt(0.5, -0.1, 0.04);
+  req.approach_only = true;
+  const PickPlacePlan plan = p.plan(req);
+  EXPECT_TRUE(plan.ok()) << plan.reason;
+  EXPECT_EQ(plan.legs.size(), 2u);
+}
