@@ -1,0 +1,115 @@
+// `fewgrasp train CONFIG`: meta-train a policy that implements TrainablePolicy.
+//
+//     seed: 1
+//     output: ../../build/train/igml_p      # relative to this file; --output overrides
+//     policy:   { plugin: igml_p, params: { backbone: compact } }
+//     training: { dataset: ../../build/datasets/default, steps: 3000 }
+//
+// The CLI never links torch: the policy plugin does the training behind the interface.
+#include <iostream>
+
+#include <spdlog/spdlog.h>
+
+#include "command.h"
+#include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/core/progress.h"
+#include "fewgrasp/pipeline/yaml_config.h"
+#include "fewgrasp/policy/policy.h"
+#include "fewgrasp/policy/trainable.h"
+
+namespace fewgrasp::cli {
+namespace {
+
+struct TrainOptions {
+  std::string config;
+  std::string output;
+  bool resume = false;
+  int threads = 1;
+  std::size_t max_steps = 0;
+  bool check_only = false;
+};
+
+void runTrain(const TrainOptions& o) {
+  YamlConfig cfg = YamlConfig::load(o.config);
+  const YAML::Node& root = cfg.root();
+  if (!root.IsMap()) {
+    cfg.problem(root, "", "a training file must be a YAML map with keys seed, output, policy, training");
+    cfg.throwIfProblems();
+  }
+  cfg.checkKeys(root, "", {"seed", "output", "policy", "training"});
+  plugin::ParamSchema top;
+  top.integer("seed", 1, "seed of initialisation and task sampling").atLeast(0);
+  top.path("output", std::string(""), "folder for checkpoints and loss curves");
+  YAML::Node top_node(YAML::NodeType::Map);
+  if (root["seed"]) top_node["seed"] = root["seed"];
+  if (root["output"]) top_node["output"] = root["output"];
+  const plugin::Params top_params = cfg.readParams(top, top_node, "");
+
+  const YAML::Node policy = root["policy"];
+  if (!policy || !policy.IsMap()) {
+    cfg.problem(policy ? policy : root, "policy", "expected a map { plugin: NAME, params: {...} }");
+    cfg.throwIfProblems();
+  }
+  cfg.checkKeys(policy, "policy", {"plugin", "params"});
+  if (!policy["plugin"]) {
+    cfg.problem(policy, "policy.plugin", "missing; expected the name of a policy plugin");
+    cfg.throwIfProblems();
+  }
+  const std::string name = policy["plugin"].as<std::string>();
+  const plugin::PluginEntry* entry = nullptr;
+  try {
+    entry = &registry().find(plugin::PluginKind::Policy, name);
+  } catch (const plugin::PluginError& e) {
+    cfg.problem(policy["plugin"], "policy.plugin", e.what());
+    cfg.throwIfProblems();
+  }
+  const plugin::Params params = cfg.readParams(entry->registration.params, policy["params"], "policy.params");
+  cfg.throwIfProblems();
+  auto instance = registry().create<Policy>(name, params);
+  auto* trainable = dynamic_cast<TrainablePolicy*>(instance.get());
+  if (!trainable)
+    throw InputError(o.config + ": policy '" + name + "' cannot be trained by fewgrasp train (it is not a TrainablePolicy)");
+  TrainingRequest request;
+  request.params = cfg.readParams(trainable->trainingSchema(), root["training"], "training");
+  cfg.throwIfProblems();
+  request.config_file = std::filesystem::absolute(o.config);
+  request.config_text = readTextFile(o.config);
+  request.seed = std::uint64_t(top_params.get<std::int64_t>("seed"));
+  request.output_dir = o.output.empty() ? top_params.path("output") : std::filesystem::path(o.output);
+  if (request.output_dir.empty())
+    throw InputError(o.config + ": no output folder: set 'output' in the file or pass --output");
+  request.threads = o.threads;
+  request.resume = o.resume;
+  request.max_steps = o.max_steps;
+  if (o.check_only) {
+    std::cout << o.config << ": valid training configuration for '" << name << "'\n";
+    return;
+  }
+  const TrainingSummary s = trainable->train(request);
+  std::cout << "trained '" << name << "' in " << formatDuration(s.seconds) << ": " << s.message << "\n"
+            << "checkpoint: " << s.final_checkpoint.string() << "\n"
+            << "loss curve: " << s.loss_csv.string() << ", " << s.loss_png.string() << "\n";
+}
+
+void addTrainCommand(CLI::App& app, const GlobalOptions&) {
+  auto o = std::make_shared<TrainOptions>();
+  auto* cmd = app.add_subcommand(
+      "train",
+      "Meta-train a policy from a YAML file (keys: seed, output, policy {plugin, params}, training {...}); "
+      "'fewgrasp plugins show NAME' lists the policy parameters, the training keys are validated against the "
+      "policy's training schema. Shows progress with losses and ETA, writes last.pt (resumable), final.pt, "
+      "loss.csv and loss.png into the output folder.");
+  cmd->add_option("CONFIG", o->config, "Training file (.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--output", o->output, "Output folder (overrides the file's 'output')");
+  cmd->add_flag("--resume", o->resume, "Continue from OUTPUT/last.pt if it exists");
+  cmd->add_option("--threads", o->threads, "Torch threads (1 while other heavy jobs run)")->check(CLI::Range(1, 64));
+  cmd->add_option("--max-steps", o->max_steps, "Stop after this many steps in this run (smoke tests); 0 = as configured");
+  cmd->add_flag("--check", o->check_only, "Validate the file and exit");
+  cmd->callback([o] { runTrain(*o); });
+}
+
+}  // namespace
+
+FEWGRASP_COMMAND(30, addTrainCommand);
+}  // namespace fewgrasp::cli
