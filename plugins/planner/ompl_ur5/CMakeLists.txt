@@ -1,0 +1,1 @@
+fewgrasp_add_plugin(ompl_ur5 SOURCES ompl_ur5_planner.cpp ompl_ur5_plugin.cpp)
