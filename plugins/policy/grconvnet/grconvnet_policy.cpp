@@ -2,8 +2,9 @@
 
 #include <sstream>
 
-#include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/learning/seed.h"
+#include "fewgrasp/learning/tensor.h"
 #include "grconvnet_input.h"
 
 namespace fewgrasp::grconvnet {
@@ -23,8 +24,8 @@ plugin::ParamSchema GrConvNetPolicy::schema() {
 
 GrConvNetPolicy::GrConvNetPolicy(const plugin::Params& p)
     : input_size_(p.get<int>("input_size")), width_scale_px_(p.get<double>("width_scale_px")) {
-  torch::set_num_threads(p.get<int>("threads"));
-  torch::manual_seed(static_cast<std::uint64_t>(p.get<std::int64_t>("seed")));
+  learning::setTorchThreads(p.get<int>("threads"));
+  learning::seedTorch(static_cast<std::uint64_t>(p.get<std::int64_t>("seed")));
   NetworkOptions o;
   o.channels = p.get<int>("channels");
   o.dropout = p.get<double>("dropout");
@@ -56,46 +57,41 @@ GraspMaps GrConvNetPolicy::predict(const RgbdImage& image) {
   maps.image_size = cv::Size(image.width(), image.height());
   maps.branches.resize(1);
   for (const torch::Tensor* t : {&out.quality, &out.cos2, &out.sin2, &out.width}) {
-    torch::Tensor c = t->squeeze().contiguous();
-    cv::Mat m(int(c.size(0)), int(c.size(1)), CV_32FC1, c.data_ptr<float>());
-    maps.branches[0].push_back(m.clone());
+    maps.branches[0].push_back(learning::tensorToMat((*t)[0][0]));
   }
   return maps;
 }
 
-void GrConvNetPolicy::saveCheckpoint(const std::filesystem::path& file) {
-  writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
-    torch::serialize::OutputArchive archive;
-    net_->save(archive);
-    archive.write("fewgrasp_channels", torch::tensor(std::int64_t(net_->options().channels)));
-    archive.save_to(tmp.string());
-  });
+learning::NamedTensors GrConvNetPolicy::stateTensors() {
+  learning::NamedTensors out;
+  for (const auto& p : net_->named_parameters()) out.emplace_back(p.key(), p.value());
+  for (const auto& b : net_->named_buffers()) out.emplace_back(b.key(), b.value());
+  return out;
 }
 
-void GrConvNetPolicy::loadCheckpoint(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file))
-    throw InputError("grconvnet checkpoint '" + file.string() + "': file not found");
-  torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(file.string());
-  } catch (const c10::Error& e) {
-    throw InputError("grconvnet checkpoint '" + file.string() + "': not a torch archive");
-  }
-  torch::Tensor channels;
-  if (!archive.try_read("fewgrasp_channels", channels))
-    throw InputError("grconvnet checkpoint '" + file.string() +
-                     "': no 'fewgrasp_channels' entry; expected a file written by fewgrasp train");
-  if (channels.item<std::int64_t>() != net_->options().channels) {
-    std::ostringstream s;
-    s << "grconvnet checkpoint '" << file.string() << "': written for channels="
-      << channels.item<std::int64_t>() << " but the policy has channels=" << net_->options().channels;
-    throw InputError(s.str());
-  }
-  try {
-    net_->load(archive);
-  } catch (const c10::Error& e) {
-    throw InputError("grconvnet checkpoint '" + file.string() + "': weights do not fit GR-ConvNet3");
-  }
+void GrConvNetPolicy::saveCheckpoint(const std::filesystem::path& file,
+                                     const std::map<std::string, std::string>& metadata,
+                                     const learning::NamedTensors& extra) {
+  learning::Checkpoint c;
+  c.metadata = metadata;
+  c.metadata["policy"] = "grconvnet";
+  c.metadata["channels"] = std::to_string(net_->options().channels);
+  c.metadata["input_size"] = std::to_string(input_size_);
+  c.metadata["width_scale_px"] = std::to_string(width_scale_px_);
+  for (auto& [name, t] : stateTensors()) c.tensors.emplace_back(name, t.detach().clone());
+  for (const auto& [name, t] : extra) c.tensors.emplace_back(name, t.detach().clone());
+  learning::saveCheckpoint(file, c);
+}
+
+learning::Checkpoint GrConvNetPolicy::loadCheckpoint(const std::filesystem::path& file) {
+  learning::Checkpoint c = learning::loadCheckpoint(file);
+  learning::requireMetadata(c, file, {{"policy", "grconvnet"},
+                                      {"channels", std::to_string(net_->options().channels)},
+                                      {"input_size", std::to_string(input_size_)},
+                                      {"width_scale_px", std::to_string(width_scale_px_)}});
+  learning::NamedTensors into = stateTensors();
+  learning::copyTensorsInto(c, file, into, {"adam."});
+  return c;
 }
 
 }  // namespace fewgrasp::grconvnet

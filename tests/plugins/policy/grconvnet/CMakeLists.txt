@@ -1,7 +1,8 @@
 set(_src ${PROJECT_SOURCE_DIR}/plugins/policy/grconvnet)
+set(_peaks ${PROJECT_SOURCE_DIR}/plugins/decoder/quality_peaks)
 fewgrasp_add_test(test_grconvnet SOURCES
-  grconvnet_test.cpp
+  grconvnet_test.cpp grconvnet_training_test.cpp
   ${_src}/grconvnet_network.cpp ${_src}/grconvnet_input.cpp ${_src}/grconvnet_policy.cpp
-  LIBRARIES ${TORCH_LIBRARIES} opencv::imgproc)
-target_include_directories(test_grconvnet PRIVATE ${_src})
-target_compile_options(test_grconvnet PRIVATE -Wno-unused-parameter)
+  ${_src}/grconvnet_training.cpp ${_src}/grconvnet_train_loop.cpp ${_peaks}/quality_peaks_decoder.cpp
+  LIBRARIES fewgrasp_learning opencv::imgproc)
+target_include_directories(test_grconvnet PRIVATE ${_src} ${_peaks})

@@ -131,7 +131,7 @@ TEST(GrConvNetPolicy, CheckpointRoundTripGivesIdenticalMaps) {
     GrConvNetPolicy wrong(p);
     FAIL() << "a checkpoint for another channel count must be refused";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("channels=8"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("channels = '8'"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
 }

@@ -1,0 +1,178 @@
+// GrConvNetPolicy::train: the training loop behind `fewgrasp train` for GR-ConvNet.
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/core/progress.h"
+#include "fewgrasp/core/random.h"
+#include "fewgrasp/dataset/augmentation.h"
+#include "fewgrasp/learning/loss_curve.h"
+#include "fewgrasp/learning/seed.h"
+#include "grconvnet_policy.h"
+#include "grconvnet_training.h"
+
+namespace fewgrasp::grconvnet {
+
+plugin::ParamSchema GrConvNetPolicy::trainingSchema() const { return TrainOptions::schema(); }
+
+namespace {
+
+std::string fmt(double v, int precision = 4) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
+
+// Adam's state as named tensors, so that it travels in the same checkpoint as the weights.
+learning::NamedTensors adamState(torch::optim::Adam& adam, GrConvNetPolicy& policy, bool create) {
+  learning::NamedTensors out;
+  auto& states = adam.state();
+  for (const auto& p : policy.network()->named_parameters()) {
+    void* key = p.value().unsafeGetTensorImpl();
+    auto it = states.find(c10::guts::to_string(key));
+    if (it == states.end()) {
+      if (!create) continue;
+      auto st = std::make_unique<torch::optim::AdamParamState>();
+      st->step(0);
+      st->exp_avg(torch::zeros_like(p.value()));
+      st->exp_avg_sq(torch::zeros_like(p.value()));
+      it = states.emplace(c10::guts::to_string(key), std::move(st)).first;
+    }
+    auto& st = static_cast<torch::optim::AdamParamState&>(*it->second);
+    out.emplace_back("adam.m." + p.key(), st.exp_avg());
+    out.emplace_back("adam.v." + p.key(), st.exp_avg_sq());
+  }
+  return out;
+}
+
+}  // namespace
+
+TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
+  const TrainOptions o = TrainOptions::from(request.params);
+  learning::setTorchThreads(request.threads);
+  const auto start = std::chrono::steady_clock::now();
+  const dataset::Dataset data = dataset::Dataset::open(o.dataset);
+
+  std::vector<const dataset::Example*> pool, validation_pool;
+  for (const dataset::Task& t : data.tasks(o.split)) {
+    for (const dataset::Example& e : t.training) pool.push_back(&e);
+    for (const dataset::Example& e : t.held_out) validation_pool.push_back(&e);
+  }
+  if (pool.empty())
+    throw InputError(o.dataset.string() + ": split '" + o.split + "' has no training examples");
+
+  // Validation: a fixed, seeded subset of the held-out examples, loaded once.
+  Rng val_rng = Rng(request.seed).fork(2);
+  std::vector<dataset::ExampleData> validation;
+  {
+    const auto order = val_rng.permutation(validation_pool.size());
+    for (std::size_t i = 0; i < order.size() && int(validation.size()) < o.validation_examples; ++i)
+      validation.push_back(validation_pool[order[i]]->load(data.camera()));
+  }
+
+  std::filesystem::create_directories(request.output_dir);
+  const auto last = request.output_dir / "last.pt";
+  const auto final_file = request.output_dir / "final.pt";
+  const auto loss_csv = request.output_dir / "loss.csv", loss_png = request.output_dir / "loss.png";
+
+  torch::optim::Adam adam(net_->parameters(), torch::optim::AdamOptions(o.learning_rate));
+  learning::LossCurve curve({"train_loss", "validation_success"});
+  std::size_t step = 0;
+  if (request.resume && std::filesystem::exists(last)) {
+    const learning::Checkpoint c = loadCheckpoint(last);
+    step = std::stoul(c.meta("step", "0"));
+    learning::NamedTensors state = adamState(adam, *this, true);
+    for (auto& [name, t] : state) {
+      torch::NoGradGuard g;
+      t.copy_(c.tensor(name, last));
+    }
+    for (auto& [k, st] : adam.state()) static_cast<torch::optim::AdamParamState&>(*st).step(int64_t(step));
+    if (std::filesystem::exists(loss_csv)) {
+      curve = learning::LossCurve::readCsv(loss_csv);
+      curve.truncateAfter(double(step));
+    }
+    spdlog::info("grconvnet: resumed from {} at step {}", last.string(), step);
+  }
+
+  const dataset::Augmenter augmenter{dataset::AugmentationOptions{}};
+  TargetOptions targets;
+  targets.size = input_size_;
+  targets.width_scale_px = width_scale_px_;
+  targets.jaw_fraction = o.jaw_fraction;
+
+  std::map<std::string, std::string> meta = {
+      {"config_file", request.config_file.string()}, {"config", request.config_text},
+      {"dataset", o.dataset.string()}, {"dataset_seed", std::to_string(data.info().seed)},
+      {"dataset_name", data.info().name}, {"seed", std::to_string(request.seed)},
+      {"split", o.split}, {"batch_size", std::to_string(o.batch_size)},
+      {"learning_rate", fmt(o.learning_rate)}};
+  const auto save = [&](const std::filesystem::path& file) {
+    meta["step"] = std::to_string(step);
+    // Adam's moments travel in the same file so that resume continues the optimiser.
+    saveCheckpoint(file, meta, adamState(adam, *this, false));
+    curve.writeCsv(loss_csv);
+    if (curve.size() > 1) curve.writePng(loss_png, "GR-ConvNet training", true);
+  };
+
+  const std::size_t target_steps = std::size_t(o.steps);
+  const std::size_t this_run = request.max_steps ? std::min(target_steps - std::min(step, target_steps),
+                                                            request.max_steps)
+                                                 : target_steps - std::min(step, target_steps);
+  Progress progress("grconvnet train", this_run);
+  double running = std::numeric_limits<double>::quiet_NaN();
+  std::string last_message;
+  for (std::size_t done = 0; done < this_run; ++done) {
+    const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 60;
+    if (o.time_limit_minutes > 0 && minutes >= o.time_limit_minutes) {
+      spdlog::info("grconvnet: time limit of {} min reached at step {}", o.time_limit_minutes, step);
+      break;
+    }
+    // The examples of a step depend only on the seed and the step number, so resuming
+    // continues the same sequence.
+    Rng rng = Rng(request.seed).fork(1000 + step);
+    std::vector<dataset::ExampleData> batch;
+    for (int i = 0; i < o.batch_size; ++i) {
+      dataset::ExampleData e = pool[std::size_t(rng.integer(0, std::int64_t(pool.size()) - 1))]->load(data.camera());
+      batch.push_back(o.augment ? augmenter.apply(e, rng) : std::move(e));
+    }
+    const Batch b = makeBatch(batch, input_size_, targets);
+    net_->train();
+    adam.zero_grad();
+    torch::Tensor loss = trainingLoss(net_->forward(b.inputs), b.targets);
+    loss.backward();
+    adam.step();
+    ++step;
+    const double l = loss.item<double>();
+    running = std::isnan(running) ? l : 0.9 * running + 0.1 * l;
+    double val = std::numeric_limits<double>::quiet_NaN();
+    if (o.validate_every > 0 && (step % std::size_t(o.validate_every) == 0 || done + 1 == this_run)) {
+      val = indiscriminateSuccess(*this, validation);
+      last_message = "validation success " + fmt(100 * val, 3) + "% on " + std::to_string(validation.size()) +
+                     " held-out examples at step " + std::to_string(step);
+      spdlog::info("grconvnet: {}", last_message);
+    }
+    curve.add(double(step), {l, val});
+    progress.update(done + 1, "loss " + fmt(running));
+    if (step % std::size_t(o.checkpoint_every) == 0) save(last);
+  }
+  progress.finish("loss " + fmt(running));
+  net_->eval();
+  save(last);
+  save(final_file);
+
+  TrainingSummary s;
+  s.final_checkpoint = final_file;
+  s.loss_csv = loss_csv;
+  s.loss_png = loss_png;
+  s.steps = step;
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.message = last_message.empty() ? "trained " + std::to_string(step) + " steps" : last_message;
+  return s;
+}
+
+}  // namespace fewgrasp::grconvnet

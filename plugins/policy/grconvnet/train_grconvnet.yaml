@@ -1,0 +1,25 @@
+# Training of the shipped GR-ConvNet checkpoint (models/grconvnet.pt).
+#   fewgrasp dataset generate examples/datasets/default.yaml --out build-grconv/datasets/default
+#   fewgrasp train plugins/policy/grconvnet/train_grconvnet.yaml --threads 1
+# Paths are relative to this file. Labels: every designated grasp of every object in each
+# training image (indiscriminate), drawn as GR-ConvNet's middle-third rectangles.
+seed: 1
+output: ../../../build-grconv/train/grconvnet
+policy:
+  plugin: grconvnet
+  params:
+    channels: 32          # GR-ConvNet3, 1,900,900 parameters
+    input_size: 224
+    width_scale_px: 150
+    dropout: 0.1
+training:
+  dataset: ../../../build-grconv/datasets/default
+  split: train
+  steps: 100000           # bounded by time_limit_minutes on this shared 2-core machine
+  time_limit_minutes: 24
+  batch_size: 8
+  learning_rate: 0.001
+  checkpoint_every: 25
+  validate_every: 50
+  validation_examples: 30
+  augment: true
