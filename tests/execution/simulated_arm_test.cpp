@@ -49,8 +49,8 @@ TEST(SimulatedArm, TheObjectMovesRigidlyWithTheGripper) {
   EXPECT_NEAR(p.pose.yaw_rad, 0.3 + M_PI / 2, 1e-12);
   // The grasp point is now under the TCP.
   const Eigen::Vector3d g = p.pose.toRobot({0.02, 0.0});
-  EXPECT_NEAR(g.x(), 0.5, 1e-12);
-  EXPECT_NEAR(g.y(), -0.1, 1e-12);
+  EXPECT_NEAR(g.x(), 0.5, 1e-5);  // up to the contact search's resolution
+  EXPECT_NEAR(g.y(), -0.1, 1e-5);
   EXPECT_EQ(p.support, -1);
   EXPECT_DOUBLE_EQ(p.pose.base_z, 0.0);
   EXPECT_EQ(s.find("target"), int(p.index));
@@ -120,8 +120,8 @@ TEST(SimulatedArm, InsertionNeedsPositionAngleAndAPegThatFits) {
     // Closing along +y with the tip at +x: turn +1 points the tip down, straight under the TCP.
     const Eigen::Vector3d tip = arm.turnedOffset({0.037, 0.0}, +1);
     if (c.yaw_error_deg == 0) {
-      EXPECT_NEAR(tip.head<2>().norm(), 0.0, 1e-9);
-      EXPECT_NEAR(tip.z(), -0.047, 1e-9);
+      EXPECT_NEAR(tip.head<2>().norm(), 0.0, 1e-5);
+      EXPECT_NEAR(tip.z(), -0.047, 1e-5);
     }
     const InsertResult r = arm.insert(s, hole - 1, {0.50 + c.offset_m, -0.05}, +1, InsertTolerance{});
     EXPECT_EQ(r.status, c.expected) << r.reason;
@@ -143,4 +143,17 @@ TEST(SimulatedArm, ReorientingNeedsAHeadPoint) {
   ASSERT_TRUE(arm.grasp(s, grasp(0.45, 0, 0.01, kAcrossX, 0.045)).held());
   EXPECT_THROW(arm.placeUpright(s, {0.4, 0.1}, -1, 20.0), UsageError);
   EXPECT_THROW(arm.placeUpright(s, {0.4, 0.1}, 2, 20.0), UsageError);
+}
+
+TEST(SimulatedArm, ClosingCentresTheObjectBetweenTheFingers) {
+  world::Scene s;
+  s.add(block("target", 0.08, 0.03, 0.02), {0.45, 0.0, 0.0, 0.0});
+  SimulatedArm arm;
+  // TCP 5 mm off the block's middle along the closing direction (+y).
+  const auto o = arm.grasp(s, grasp(0.45, 0.005, 0.01, kAcrossX, 0.05));
+  ASSERT_TRUE(o.held()) << o.reason;
+  EXPECT_NEAR(o.centring_offset_m, -0.005, 0.0006);
+  EXPECT_NEAR(arm.held().pose_at_grasp.y, 0.005, 0.0006);  // now centred under the TCP
+  const PlaceResult p = arm.place(s, {0.5, 0.1}, kAcrossX);
+  EXPECT_NEAR(p.pose.y, 0.1, 0.0006);
 }

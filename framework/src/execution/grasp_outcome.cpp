@@ -49,7 +49,16 @@ LineHit firstMaterial(const world::Scene& scene, const Eigen::Vector2d& c, const
   for (int k = 0; k < n; ++k) {
     const double s = s0 + dir * k * kStep;
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
-      if (auto p = partAt(scene.objects[i], c + s * d, z)) return {int(i), *p, s};
+      if (auto p = partAt(scene.objects[i], c + s * d, z)) {
+        // Refine the contact between the last free sample and this one (to ~1 micrometre).
+        double free = s - dir * kStep, hit = s;
+        if (k == 0) return {int(i), *p, s};
+        for (int it = 0; it < 10; ++it) {
+          const double mid = (free + hit) / 2;
+          (partAt(scene.objects[i], c + mid * d, z) ? hit : free) = mid;
+        }
+        return {int(i), *p, hit};
+      }
   }
   return {};
 }
@@ -164,7 +173,8 @@ GraspOutcome evaluateGrasp(const world::Scene& scene, const GripperModel& g, con
   const world::Part& pb = obj.model->parts[std::size_t(b.part)];
   out.object = a.object;
   out.part = pa.name == pb.name ? pa.name : pa.name + "+" + pb.name;
-  out.part_width_m = b.s - a.s + kStep;
+  out.part_width_m = b.s - a.s;
+  out.centring_offset_m = (a.s + b.s) / 2;
 
   // 3. Squeezing a fragile part breaks it.
   if (pa.fragile || pb.fragile) {

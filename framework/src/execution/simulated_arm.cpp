@@ -106,7 +106,12 @@ GraspOutcome SimulatedArm::grasp(world::Scene& scene, const InstanceGrasp& g) {
   GraspOutcome o = evaluateGrasp(scene, gripper_, g);
   if (o.held()) {
     const auto& obj = scene.objects[std::size_t(o.object)];
-    held_ = HeldObject{obj.model, obj.pose, g, o.part};
+    // The fingers close symmetrically: the object is pushed until its grasped section is
+    // centred between them, so in the hand it sits as if it had lain centred under the TCP.
+    world::Pose2 centred = obj.pose;
+    centred.x -= o.centring_offset_m * std::cos(g.yaw_rad);
+    centred.y -= o.centring_offset_m * std::sin(g.yaw_rad);
+    held_ = HeldObject{obj.model, centred, g, o.part};
     scene.remove(std::size_t(o.object));
   }
   return o;

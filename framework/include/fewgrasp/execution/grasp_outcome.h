@@ -41,6 +41,9 @@ struct GraspOutcome {
   int obstacle = -1;      ///< scene index of what a finger hit (-1: the table or none)
   std::string part;       ///< the grasped part's name
   double part_width_m = 0;      ///< the grasped part's extent along the grasp line at tip height
+  /// Where the middle of the grasped part lay along the closing direction, relative to the
+  /// TCP: closing both fingers symmetrically pushes the object by minus this, centring it.
+  double centring_offset_m = 0;
   double weight_torque_nm = 0;  ///< torque of the weight about the closing axis
   double friction_torque_nm = 0;///< torque the pads' friction holds
   std::string reason;     ///< one line for a person

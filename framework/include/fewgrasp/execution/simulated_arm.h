@@ -18,7 +18,8 @@
 
 namespace fewgrasp::execution {
 
-/// The object in the gripper: its model, where it lay, and the grasp that lifted it.
+/// The object in the gripper: its model, where it lay (after the closing fingers centred it
+/// between them), and the grasp that lifted it.
 struct HeldObject {
   std::shared_ptr<const world::ObjectModel> model;
   world::Pose2 pose_at_grasp;

@@ -1,0 +1,1 @@
+fewgrasp_add_plugin(insertion SOURCES insertion_executor.cpp insertion_plugin.cpp)

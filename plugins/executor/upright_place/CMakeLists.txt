@@ -1,0 +1,1 @@
+fewgrasp_add_plugin(upright_place SOURCES upright_place_executor.cpp upright_place_plugin.cpp)
