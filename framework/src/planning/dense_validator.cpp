@@ -164,3 +164,49 @@ ValidationResult DenseValidator::validateLeg(const LegTrajectory& leg, const col
 }
 
 }  // namespace fewgrasp::planning
+
+#include "fewgrasp/planning/pick_place_planner.h"
+
+namespace fewgrasp::planning {
+
+ValidationResult validatePlan(const PickPlacePlanner& planner, const PickPlaceRequest& request,
+                              const PickPlacePlan& plan, const DenseValidator& validator) {
+  ValidationResult total;
+  if (!plan.ok()) {
+    total.valid = false;
+    total.reason = "plan failed: " + plan.reason;
+    return total;
+  }
+  const robot::RobotModel& model = *planner.config().model;
+  const collision::CollisionWorld before = planner.sceneWorld(request.scene);
+  std::optional<collision::CollisionWorld> after;
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    const LegTrajectory& leg = plan.legs[i];
+    if (leg.name == "close" && !leg.points.empty()) {
+      // The grasp as executed: the planner may have turned it by pi.
+      InstanceGrasp held = request.grasp;
+      const Eigen::Isometry3d tcp = robot::tcpPose(model, leg.points.front().q);
+      held.yaw_rad = std::atan2(tcp.linear()(1, 0), tcp.linear()(0, 0));
+      after = planner.sceneWorld(request.scene, &held);
+    }
+    if (i > 0 && !leg.points.empty() && !plan.legs[i - 1].points.empty()) {
+      const TrajectoryPoint& a = plan.legs[i - 1].points.back();
+      const TrajectoryPoint& b = leg.points.front();
+      if ((a.q - b.q).cwiseAbs().maxCoeff() > 1e-9 || std::abs(a.opening - b.opening) > 1e-12) {
+        total.valid = false;
+        total.reason = leg.name + ": does not start where " + plan.legs[i - 1].name + " ended";
+        return total;
+      }
+    }
+    const ValidationResult r = validator.validateLeg(leg, after ? *after : before);
+    total.states_checked += r.states_checked;
+    if (!r.valid) {
+      total.valid = false;
+      total.reason = r.reason;
+      return total;
+    }
+  }
+  return total;
+}
+
+}  // namespace fewgrasp::planning

@@ -48,3 +48,12 @@ class DenseValidator {
 };
 
 }  // namespace fewgrasp::planning
+
+namespace fewgrasp::planning {
+class PickPlacePlanner;
+/// Validates every leg of a successful plan against the world it was planned in (the scene
+/// before the grasp; after "close", the scene with the held object cleared), and that each
+/// leg starts where the previous one ended. States checked are summed.
+ValidationResult validatePlan(const PickPlacePlanner& planner, const PickPlaceRequest& request,
+                              const PickPlacePlan& plan, const DenseValidator& validator);
+}  // namespace fewgrasp::planning
