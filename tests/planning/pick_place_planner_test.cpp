@@ -1,11 +1,13 @@
 // The planning service: full pick and place in free and cluttered scenes, typed failures.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/planning/box_scene.h"
 #include "fewgrasp/planning/dense_validator.h"
 #include "fewgrasp/planning/pick_place_planner.h"
+#include "fewgrasp/planning/plan_picture.h"
 
 using namespace fewgrasp;
 using namespace fewgrasp::planning;
@@ -186,4 +188,65 @@ TEST(PickPlacePlanner, AnyOmplPlannerByNameCanPlan) {
   const PickPlacePlan plan = p.plan(req);
   EXPECT_TRUE(plan.ok()) << plan.reason;
   EXPECT_EQ(plan.legs.size(), 2u);
+}
+
+TEST(PickPlacePlanner, NoPathWithinTheTimeoutIsTimeout) {
+  // Start and goal on either side of a tall wall: no straight connection, and far too little
+  // time to find the detour.
+  PlannerSettings s;
+  s.timeout = 1e-4;
+  const PickPlacePlanner p(cell(), s);
+  const auto& k = p.kinematics();
+  const ArmJoints a = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, 0.15, 0.10}, 0)), cell()->home);
+  const ArmJoints b = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, -0.15, 0.10}, 0)), a);
+  const auto wall = collision::makeBox("wall", {0.40, 0.0, 0.15}, {0.5, 0.01, 0.3});
+  const auto world = p.fixedWorld().withScene({wall});
+  const auto leg = p.planJointLeg("approach", world, a, b, 0.05, 1);
+  EXPECT_EQ(leg.status, PlanningStatus::Timeout) << leg.reason;
+  EXPECT_THAT(leg.reason, ::testing::HasSubstr("found no path within"));
+}
+
+TEST(PickPlacePlanner, JointLegAroundAWallIsFoundAndDenselyValid) {
+  const PickPlacePlanner& p = planner();
+  const auto& k = p.kinematics();
+  const ArmJoints a = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, 0.15, 0.10}, 0)), cell()->home);
+  const ArmJoints b = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, -0.15, 0.10}, 0)), a);
+  const auto wall = collision::makeBox("wall", {0.40, 0.0, 0.15}, {0.5, 0.01, 0.3});
+  const auto world = p.fixedWorld().withScene({wall});
+  const auto leg = p.planJointLeg("approach", world, a, b, 0.05, 1);
+  ASSERT_EQ(leg.status, PlanningStatus::Success) << leg.reason;
+  const DenseValidator v(world);
+  const ValidationResult r = v.validateLeg(leg.trajectory, world);
+  EXPECT_TRUE(r.valid) << r.reason;
+}
+
+TEST(BoxScene, SameSeedSameSceneAndDepthSeesTheBoxTops) {
+  Rng a(21), b(21);
+  const auto s1 = generateBoxScene(a, *cell());
+  const auto s2 = generateBoxScene(b, *cell());
+  ASSERT_EQ(s1.size(), s2.size());
+  for (std::size_t i = 0; i < s1.size(); ++i) EXPECT_TRUE(s1[i].pose.isApprox(s2[i].pose) && s1[i].size == s2[i].size);
+  const RgbdImage img = renderBoxes(s1, cell()->camera);
+  const auto& box = s1[0];
+  const Eigen::Vector3d top = box.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * box.size.z());
+  const Eigen::Vector2d px = cell()->camera.robotToPixel(top);
+  // Depth at the top centre is the camera height above the top (camera looks straight down).
+  EXPECT_NEAR(img.depthAt(px.x(), px.y()), 0.6 - box.size.z(), 1e-4);
+  // A table pixel far from every box: the table at 0.6 m, seen obliquely at the corner.
+  EXPECT_GT(img.depthAt(0, 0), 0.6);
+}
+
+TEST(PlanPicture, DrawsBothViewsWithThePath) {
+  PickPlaceRequest req;
+  req.grasp = graspAt(0.45, 0.05, 0.03);
+  const PickPlacePlan plan = planner().plan(req);
+  ASSERT_TRUE(plan.ok());
+  const cv::Mat img = drawPlan(planner().fixedWorld(), plan, cell()->workspace_x, cell()->workspace_y);
+  EXPECT_EQ(img.type(), CV_8UC3);
+  EXPECT_EQ(img.cols, 2 * img.rows);
+  // The approach leg's colour (red) appears in both halves.
+  cv::Mat red;
+  cv::inRange(img, cv::Scalar(220, 70, 50), cv::Scalar(240, 90, 70), red);
+  EXPECT_GT(cv::countNonZero(red(cv::Rect(0, 0, img.cols / 2, img.rows))), 50);
+  EXPECT_GT(cv::countNonZero(red(cv::Rect(img.cols / 2, 0, img.cols / 2, img.rows))), 50);
 }
