@@ -1,0 +1,1 @@
+fewgrasp_add_plugin(experiment_scenes SOURCES experiment_scenes.cpp experiment_scenes_plugin.cpp)
