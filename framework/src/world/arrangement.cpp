@@ -22,8 +22,8 @@ void ArrangementOptions::validate() const {
   auto nonneg = [&](const char* name, double v, double hi) {
     if (!(v >= 0 && v <= hi)) s << "scenes." << name << " = " << v << "; expected a value in [0, " << hi << "]; ";
   };
-  nonneg("gap_n_m", gap_n_m, 0.2);
-  nonneg("gap_c_m", gap_c_m, 0.2);
+  nonneg("gap_n_m", gap_n_m, 0.1);
+  nonneg("gap_c_m", gap_c_m, 0.1);
   nonneg("target_clearance_m", target_clearance_m, 0.1);
   nonneg("margin_m", margin_m, 0.1);
   nonneg("max_stack_m", max_stack_m, 0.3);
@@ -39,6 +39,7 @@ std::array<int, 2> ArrangementOptions::distractors(Clutter c) const {
 namespace {
 
 constexpr double kCell = 0.002;  // occupancy grid resolution (m)
+constexpr double kDistanceReach = 0.1;  // gaps and clearances are validated up to this (m)
 
 // The table region seen by the camera, as an axis-aligned box in the robot frame.
 struct TableBox {
@@ -102,7 +103,8 @@ class Grid {
     const cv::Point off(-f.roi.x * 8, -f.roi.y * 8);
     for (auto& pl : polys)
       for (auto& p : pl) p += off;
-    cv::fillPoly(f.mask, polys, cv::Scalar(255), cv::LINE_8, 3);
+    // One call per part: fillPoly with several polygons uses the even-odd rule.
+    for (const auto& pl : polys) cv::fillPoly(f.mask, std::vector<std::vector<cv::Point>>{pl}, cv::Scalar(255), cv::LINE_8, 3);
     return f;
   }
 
@@ -143,8 +145,14 @@ class Grid {
       cv::Mat h = height_(f.roi);
       h.setTo(top, f.mask & (h < top));
     }
-    cv::Mat freeCells = occ_ == 0;
-    cv::distanceTransform(freeCells, dist_, cv::DIST_L2, cv::DIST_MASK_5);
+    // Distances to the new object only matter up to the largest gap tested (well under
+    // kDistanceReach), so update them in a window around it rather than over the whole table.
+    const Footprint all = footprint(m, pose, -1, int(std::ceil(kDistanceReach / kCell)));
+    if (all.empty()) return;
+    cv::Mat freeCells = all.mask == 0, local;
+    cv::distanceTransform(freeCells, local, cv::DIST_L2, cv::DIST_MASK_5);
+    cv::Mat d = dist_(all.roi);
+    cv::min(d, local, d);
   }
   /// Reserves a target's clearance and the zones its fingers need at its designated point.
   void reserveTarget(const ObjectModel& m, const Pose2& pose, int point, double clearance) {
@@ -175,12 +183,18 @@ class Grid {
   cv::Mat occ_, zone_, height_, dist_;
 };
 
+// A random pose whose footprint lies inside the table box: the object's extent centre is
+// drawn uniformly where its bounding circle fits, then the origin follows from the yaw.
 bool samplePose(const ObjectModel& m, const TableBox& b, double margin, Rng& rng, Pose2& pose) {
-  const double r = m.radius() + margin;
+  const double r = m.extentRadius() + margin;
   if (b.x1 - b.x0 < 2 * r || b.y1 - b.y0 < 2 * r) return false;
-  pose.x = rng.uniform(b.x0 + r, b.x1 - r);
-  pose.y = rng.uniform(b.y0 + r, b.y1 - r);
+  const double cx = rng.uniform(b.x0 + r, b.x1 - r);
+  const double cy = rng.uniform(b.y0 + r, b.y1 - r);
   pose.yaw_rad = rng.uniform(-M_PI, M_PI);
+  const Eigen::Vector2d c = m.extentCentre();
+  const double cs = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
+  pose.x = cx - (cs * c.x() - sn * c.y());
+  pose.y = cy - (sn * c.x() + cs * c.y());
   pose.base_z = 0;
   return true;
 }

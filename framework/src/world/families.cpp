@@ -310,7 +310,7 @@ ObjectModel fruit(const std::string& id, Rng& rng) {
   skin.secondary = skin.primary * 0.82;
   skin.period_m = 0.006;
   m.parts.push_back(part("flesh", ellipse(0, 0, r, ry, 24), ProfileKind::Dome, 0, 2 * ry, 850, 0.7, false, skin));
-  m.parts.push_back(part("stem", rect(-0.002, -0.002, 0.0035, 0.002), ProfileKind::Prism, 2 * ry - 0.002, 0.006, 900, 0.7,
+  m.parts.push_back(part("stem", rect(0.004, 0.002, 0.0095, 0.006), ProfileKind::Prism, 2 * ry - 0.006, 0.006, 900, 0.7,
                          false, solid({90, 60, 30}, rng)));
   m.points.push_back(point("flesh", {0, 0}, M_PI / 2, 2 * ry + 0.012, "any side of a round fruit", std::nullopt,
                            !lemon));

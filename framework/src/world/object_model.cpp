@@ -144,6 +144,24 @@ double ObjectModel::radius() const {
   return r;
 }
 
+Eigen::Vector2d ObjectModel::extentCentre() const {
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (const auto& p : parts)
+    for (const auto& v : p.outline) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+  return parts.empty() ? Eigen::Vector2d(0, 0) : Eigen::Vector2d((lo + hi) / 2);
+}
+
+double ObjectModel::extentRadius() const {
+  const Eigen::Vector2d c = extentCentre();
+  double r = 0;
+  for (const auto& p : parts)
+    for (const auto& v : p.outline) r = std::max(r, (v - c).norm());
+  return r;
+}
+
 int ObjectModel::partIndex(const std::string& name) const {
   for (std::size_t i = 0; i < parts.size(); ++i)
     if (parts[i].name == name) return int(i);

@@ -221,6 +221,25 @@ RenderResult Renderer::render(const Scene& scene, const NoiseOptions& noise, Rng
   for (std::size_t oi = 0; oi < scene.objects.size(); ++oi)
     for (const auto& p : scene.objects[oi].model->parts) centroids[oi].push_back(p.centroid());
   const Eigen::Vector3d C = proj.c;
+  // The table's pattern is smooth over centimetres: evaluate it every 4 px and interpolate.
+  cv::Mat tableRgb;
+  {
+    constexpr int kStep = 4;
+    const int gw = W / kStep + 2, gh = H / kStep + 2;
+    cv::Mat coarse(gh, gw, CV_32FC3);
+    for (int gv = 0; gv < gh; ++gv)
+      for (int gu = 0; gu < gw; ++gu) {
+        const Eigen::Vector3d d = proj.ray(gu * kStep, gv * kStep);
+        const Eigen::Vector3d p = C + ((0.0 - C.z()) / d.z()) * d;
+        const double n = valueNoise(p.x() / table.period_m, p.y() / (table.period_m * 4), table.pattern_seed);
+        const cv::Vec3d c = mix(table.primary, table.secondary, n);
+        coarse.at<cv::Vec3f>(gv, gu) = cv::Vec3f(float(c[0]), float(c[1]), float(c[2]));
+      }
+    cv::Mat fine;
+    cv::resize(coarse, fine, cv::Size(gw * kStep, gh * kStep), 0, 0, cv::INTER_LINEAR);
+    // resize maps coarse sample i to fine pixel i*kStep + (kStep-1)/2; shift so they coincide.
+    fine(cv::Rect((kStep - 1) / 2, (kStep - 1) / 2, W, H)).convertTo(tableRgb, CV_8UC3);
+  }
   for (int v = 0; v < H; ++v) {
     const auto* sidx = sliceIndex.ptr<std::uint16_t>(v);
     auto* rgb = out.image.rgb.ptr<cv::Vec3b>(v);
@@ -229,12 +248,8 @@ RenderResult Renderer::render(const Scene& scene, const NoiseOptions& noise, Rng
     for (int u = 0; u < W; ++u) {
       const Eigen::Vector3d d = proj.ray(u, v);
       if (sidx[u] == 0) {
-        const double t = (0.0 - C.z()) / d.z();
-        const Eigen::Vector3d p = C + t * d;
-        const double n = valueNoise(p.x() / table.period_m, p.y() / (table.period_m * 4), table.pattern_seed);
-        const cv::Vec3d c = mix(table.primary, table.secondary, n);
-        rgb[u] = cv::Vec3b(cv::saturate_cast<uchar>(c[0]), cv::saturate_cast<uchar>(c[1]), cv::saturate_cast<uchar>(c[2]));
-        dep[u] = float(t);
+        rgb[u] = tableRgb.at<cv::Vec3b>(v, u);
+        dep[u] = float((0.0 - C.z()) / d.z());
         ins[u] = 0;
         continue;
       }
@@ -277,7 +292,10 @@ RenderResult Renderer::render(const Scene& scene, const NoiseOptions& noise, Rng
       // fillPoly also sets boundary pixels, so widen the box by 2 px on every side.
       box = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & cv::Rect(0, 0, W, H);
       if (box.area() == 0) continue;
-      cv::fillPoly(scratch, topPolys[oi], cv::Scalar(255), cv::LINE_8, kShift);
+      // One call per slice: fillPoly with several polygons uses the even-odd rule, which would
+      // cut overlapping slices out of each other.
+      for (const auto& pl : topPolys[oi])
+        cv::fillPoly(scratch, std::vector<std::vector<cv::Point>>{pl}, cv::Scalar(255), cv::LINE_8, kShift);
       out.visibility[oi].footprint_px = cv::countNonZero(scratch(box));
       scratch(box).setTo(0);
     }

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <set>
 
+#include <spdlog/spdlog.h>
+
 #include "fewgrasp/core/error.h"
 
 namespace fewgrasp::world {
@@ -139,25 +141,27 @@ namespace {
 // Objects showing fewer pixels than this are removed from a scene (see renderTask).
 constexpr int kMinVisiblePx = 30;
 
-// The demonstrated grasp of each target lies inside the image, on the visible target.
-bool targetsUsable(const RenderedExample& ex, double min_visible) {
+// Why an example cannot be used, or "" if its targets are fine: the demonstrated grasp of
+// each target lies inside the image, on the visible target, which shows enough of itself.
+std::string targetProblem(const RenderedExample& ex, double min_visible) {
   const cv::Size size = ex.render.instances.size();
   int found = 0;
   for (const auto& o : ex.objects) {
     if (o.branch < 0) continue;
     ++found;
-    if (o.visible_fraction < min_visible) return false;
+    if (o.visible_fraction < min_visible)
+      return o.object_id + " shows " + std::to_string(o.visible_fraction) + " of itself";
     for (const auto& g : o.target_grasps) {
       const int u = int(std::lround(g.grasp.x)), v = int(std::lround(g.grasp.y));
-      if (u < 4 || v < 4 || u >= size.width - 4 || v >= size.height - 4) return false;
-      if (ex.render.instances.at<std::uint8_t>(v, u) != o.scene_index + 1) return false;
+      if (u < 4 || v < 4 || u >= size.width - 4 || v >= size.height - 4) return o.object_id + " grasp outside the image";
+      if (ex.render.instances.at<std::uint8_t>(v, u) != o.scene_index + 1) return o.object_id + " grasp pixel shows another object";
       if (g.second_point_px) {
         const auto& p2 = *g.second_point_px;
-        if (p2.x() < 0 || p2.y() < 0 || p2.x() >= size.width || p2.y() >= size.height) return false;
+        if (p2.x() < 0 || p2.y() < 0 || p2.x() >= size.width || p2.y() >= size.height) return o.object_id + " p2 outside the image";
       }
     }
   }
-  return found == 2;
+  return found == 2 ? "" : "a target is missing";
 }
 
 }  // namespace
@@ -186,7 +190,10 @@ RenderedTask renderTask(const WorldPlan& world, const TaskPlan& task, const Rend
     bool ok = false;
     for (int attempt = 0; attempt < 25 && !ok; ++attempt) {
       Arrangement a = arrange(req, world.config.arrangement, renderer.camera(), rng);
-      if (a.status != ArrangementStatus::Placed) continue;
+      if (a.status != ArrangementStatus::Placed) {
+        spdlog::debug("{}/{}/{} attempt {}: the targets did not fit", task.split, task.id, ep.id, attempt);
+        continue;
+      }
       RenderedExample ex;
       ex.id = ep.id;
       ex.role = ep.role;
@@ -210,7 +217,11 @@ RenderedTask renderTask(const WorldPlan& world, const TaskPlan& task, const Rend
         ex.render = task.noise ? renderer.render(ex.scene, world.config.noise, again) : renderer.render(ex.scene);
       }
       ex.objects = labelScene(ex.scene, ex.render, renderer.camera(), ids, task.points);
-      if (!targetsUsable(ex, world.config.min_target_visible)) continue;
+      const std::string problem = targetProblem(ex, world.config.min_target_visible);
+      if (!problem.empty()) {
+        spdlog::debug("{}/{}/{} attempt {}: {}", task.split, task.id, ep.id, attempt, problem);
+        continue;
+      }
       if (definesSupport)
         for (auto d : a.distractors)
           if (ex.scene.find(cat.at(poolIdx[d]).model->id) >= 0) dsup.insert(poolIdx[d]);

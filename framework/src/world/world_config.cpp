@@ -46,8 +46,8 @@ ParamSchema scenesSchema() {
              "[min, max] distractors in cluttered (C) scenes").range(0, 200);
   s.integers("distractors_d", std::vector<std::int64_t>{d.distractors_d[0], d.distractors_d[1]},
              "[min, max] distractors in densely cluttered (D) scenes").range(0, 200);
-  s.number("gap_n_m", d.gap_n_m, "least gap between objects in N scenes (m)").range(0, 0.2);
-  s.number("gap_c_m", d.gap_c_m, "least gap between objects in C scenes (m)").range(0, 0.2);
+  s.number("gap_n_m", d.gap_n_m, "least gap between objects in N scenes (m)").range(0, 0.1);
+  s.number("gap_c_m", d.gap_c_m, "least gap between objects in C scenes (m)").range(0, 0.1);
   s.number("target_clearance_m", d.target_clearance_m, "free space around each target (m)").range(0, 0.1);
   s.number("margin_m", d.margin_m, "objects stay this far inside the visible table (m)").range(0, 0.1);
   s.number("max_stack_m", d.max_stack_m, "D scenes: highest base of a distractor resting on others (m)").range(0, 0.3);

@@ -90,6 +90,10 @@ struct ObjectModel {
   double height() const;                 ///< top of the highest part above the base
   /// Largest distance of an outline vertex from the object origin.
   double radius() const;
+  /// Centre of the bounding box of every outline (object frame); objects are placed by it.
+  Eigen::Vector2d extentCentre() const;
+  /// Largest distance of an outline vertex from extentCentre().
+  double extentRadius() const;
   /// Index of a part by name; -1 if none.
   int partIndex(const std::string& name) const;
   /// Throws UsageError if a point names a missing part, lies off it, or its width is not
