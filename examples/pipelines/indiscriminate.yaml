@@ -1,0 +1,41 @@
+# Indiscriminate grasping (paper §IV-D): the unadapted IGML meta-policy (no support, no fast
+# adaptation: issue 5 item 3) through the single decoder, one object alone on the table at a random
+# pose, one grasp per trial, success = lifted and dropped into the bin. 200 trials.
+# Paper (real UR5, 20 objects x 10 random poses): 185/200 = 92.5 %.
+# DIFFERENCE: experiment_scenes builds a new object instance for every episode (cycling over its 12
+# single-object families), so this is 200 random objects at random poses, not 20 fixed objects
+# seen 10 times each.
+#   build/bin/fewgrasp run examples/pipelines/indiscriminate.yaml
+# Success rate = the "Episodes: N/200 succeeded" line of out/indiscriminate/report.md; failure
+# causes (grasp_slipped, grasp_damaged, ...) are totalled there and listed in results.csv.
+# Relative paths are resolved against this file's folder.
+name: indiscriminate
+seed: 3
+output: ../../out/indiscriminate
+episodes: 200
+scene:
+  plugin: experiment_scenes
+  params:
+    scenario: single            # hammer, shuttlecock, bottle, mug, light_bulb, toy_animal, ... (cycled)
+    episodes: 200
+    distractors: 0
+    support: 0                  # nothing is demonstrated
+policy:
+  plugin: igml_p
+  params:
+    checkpoint: ../../plugins/policy/igml/models/igml_p.pt
+    threads: 2
+decoder:
+  plugin: single                # argmax of branch o1 of the meta-policy's maps
+planner:
+  plugin: ompl_ur5
+  params: {planner: RRTConnect}
+executor:
+  plugin: pick
+  params:
+    adapt: false                # the meta-policy as trained
+    threshold: 0.0              # always try the best grasp
+    targets: any
+    place: bin
+    max_attempts: 1             # one trial per pose
+    frames: 1
