@@ -134,8 +134,9 @@
   </joint>
   <link name="gripper_base">
     <collision>
-      <origin xyz="0 0 0.05" rpy="0 0 0"/>
-      <geometry><box size="0.11 0.07 0.10"/></geometry>
+      <!-- palm underside 0.045 above the finger tips, as execution's GripperModel has it -->
+      <origin xyz="0 0 0.0525" rpy="0 0 0"/>
+      <geometry><box size="0.11 0.07 0.105"/></geometry>
     </collision>
   </link>
 
@@ -149,8 +150,8 @@
   </joint>
   <link name="left_finger">
     <collision>
-      <origin xyz="0.006 0 0.128" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.022 0.06"/></geometry>
+      <origin xyz="0.0045 0 0.12" rpy="0 0 0"/>
+      <geometry><box size="0.009 0.022 0.06"/></geometry>
     </collision>
   </link>
   <joint name="right_finger_joint" type="prismatic">
@@ -163,12 +164,12 @@
   </joint>
   <link name="right_finger">
     <collision>
-      <origin xyz="-0.006 0 0.128" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.022 0.06"/></geometry>
+      <origin xyz="-0.0045 0 0.12" rpy="0 0 0"/>
+      <geometry><box size="0.009 0.022 0.06"/></geometry>
     </collision>
   </link>
 
-  <!-- TCP: centre of the finger-tip pads (pads span 0.140 to 0.158 along tool0 z). -->
+  <!-- TCP: centre of the finger tips; the fingers (0.09 to 0.15 along tool0 z) end there. -->
   <joint name="tcp_joint" type="fixed">
     <parent link="gripper_base"/>
     <child link="tcp"/>

@@ -139,8 +139,8 @@ TEST(CollisionWorld, SelfCollisionsFoundAreEnabledPairsAndNeverDisabledOnes) {
 TEST(CollisionWorld, PaddingInflatesRobotShapes) {
   const RobotConfig& c = cell();
   const JointVector q = topDownIk({0.45, 0.0, 0.10});
-  // A box 1 cm below the finger tips (tips end 8 mm beyond the TCP).
-  const BoxObstacle below = makeBox("slab", {0.45, 0.0, 0.10 - 0.008 - 0.01 - 0.005}, {0.2, 0.2, 0.01});
+  // A box 1 cm below the finger tips (the fingers end at the TCP).
+  const BoxObstacle below = makeBox("slab", {0.45, 0.0, 0.10 - 0.01 - 0.005}, {0.2, 0.2, 0.01});
   const CollisionWorld tight(c.model, c.disabled_pairs, {}, {below}, 0.0);
   const CollisionWorld padded(c.model, c.disabled_pairs, {}, {below}, 0.015);
   CollisionData data(*c.model);

@@ -24,6 +24,9 @@
 #include "fewgrasp/planning/ompl_planners.h"
 #include "fewgrasp/planning/pick_place_planner.h"
 #include "fewgrasp/planning/plan_picture.h"
+#include "fewgrasp/execution/grasp_command.h"
+#include "fewgrasp/world/renderer.h"
+#include "fewgrasp/world/task_plan.h"
 
 namespace fewgrasp::cli {
 namespace {
@@ -45,7 +48,60 @@ struct PlanOptions {
   std::vector<double> grasp;  // x y z yaw_deg width
   bool empty_scene = false;
   int benchmark = 0;
+  bool world = false;         // scenes from the synthetic world instead of boxes
+  std::string world_config;   // world YAML; default: the paper's world
   std::string out = "plan_out";
+};
+
+/// One benchmark query: a depth view and a grasp in it.
+struct Query {
+  RgbdImage image;
+  InstanceGrasp grasp;
+  std::size_t objects = 0;
+};
+
+/// Queries from the synthetic world: the first example of task i % tasks (targets and
+/// distractors at the task's clutter level), grasping o1 at its demonstrated grasp, turned
+/// into a TCP command the way executors do (tips below the surface seen in depth).
+class WorldQueries {
+ public:
+  WorldQueries(const std::string& config_file, const CameraModel& camera)
+      : plan_(world::WorldPlan::make(config_file.empty() ? world::WorldConfig::paperDefaults()
+                                                         : world::WorldConfig::load(config_file))),
+        renderer_(camera) {
+    if (plan_.tasks.empty()) throw InputError("world has no tasks to draw scenes from");
+  }
+  std::optional<Query> query(int i) const {
+    const world::TaskPlan& task = plan_.tasks[std::size_t(i) % plan_.tasks.size()];
+    const world::RenderedTask rendered = world::renderTask(plan_, task, renderer_, 1);
+    if (rendered.examples.empty()) return std::nullopt;
+    const world::RenderedExample& ex = rendered.examples.front();
+    for (const auto& obj : ex.objects) {
+      if (obj.branch != 0 || obj.target_grasps.empty()) continue;
+      const PlanarGrasp& g = obj.target_grasps.front().grasp;
+      DecodedGrasp d;
+      d.pixel = g;
+      const RgbdImage& view = ex.render.image;
+      const double z = view.depthAt(g.x, g.y);
+      if (!(z > 0)) return std::nullopt;
+      d.robot.position = view.camera.pixelToRobot(g.x, g.y, z);
+      d.robot.yaw_rad = view.camera.imageAngleToRobotYaw(g.angle_deg, g.x, g.y, z);
+      d.robot.width_m = view.camera.pixelsToMetres(g.width_px, z);
+      const auto command = execution::graspCommand(d, view, execution::GripperModel{}, execution::CommandOptions{});
+      if (!command) return std::nullopt;
+      Query q;
+      q.image = view;
+      q.grasp = *command;
+      q.objects = ex.scene.objects.size();
+      return q;
+    }
+    return std::nullopt;
+  }
+  std::size_t tasks() const { return plan_.tasks.size(); }
+
+ private:
+  world::WorldPlan plan_;
+  world::Renderer renderer_;
 };
 
 /// A scene of boxes from a seed, and its rendered depth image.
@@ -215,8 +271,9 @@ void runBenchmark(const PlanOptions& o) {
   exp.seed = std::uint_fast32_t(o.seed);
   exp.host = ompl::machine::getHostname();
   exp.cpuInfo = ompl::machine::getCPUInfo();
-  exp.setupInfo = planner.describe() + "\nqueries: top-down grasps across random boxes in generated cluttered scenes; "
-                  "time = home -> pre-grasp -> descend; full = the whole pick and place\n";
+  exp.setupInfo = planner.describe() + (o.world ? "\nqueries: o1's demonstrated grasp in synthetic-world scenes; "
+                                                 : "\nqueries: top-down grasps across random boxes in generated cluttered scenes; ") +
+                  std::string("time = home -> pre-grasp -> descend; full = the whole pick and place\n");
   exp.parameters["robot"] = o.robot;
   ompl::tools::Benchmark::PlannerExperiment pe;
   pe.name = "geometric_" + o.planner;
@@ -225,6 +282,10 @@ void runBenchmark(const PlanOptions& o) {
     planning::allocateGeometricPlanner(o.planner, si)->params().getParams(pe.common);
     pe.common["longest_valid_segment_fraction"] = std::to_string(o.resolution);
   }
+
+  std::optional<WorldQueries> world_queries;
+  if (o.world) world_queries.emplace(o.world_config, config->camera);
+  int skipped = 0;
 
   std::vector<double> approach_ms, full_ms, lengths;
   int feasible = 0, approach_ok = 0, full_ok = 0, full_ok_feasible = 0, approach_ok_feasible = 0, rejected = 0,
@@ -236,13 +297,27 @@ void runBenchmark(const PlanOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < o.benchmark; ++i) {
     const std::uint64_t scene_seed = Rng(o.seed).fork(std::uint64_t(i)).next();
-    const Scene scene = makeScene(*config, scene_seed, false);
-    Rng pick(scene_seed ^ 0x9E3779B97F4A7C15ULL);
+    Query query;
+    if (world_queries) {
+      std::optional<Query> q = world_queries->query(i);
+      if (!q) {
+        ++skipped;
+        progress.update(std::size_t(i + 1), "no target grasp in this scene");
+        continue;
+      }
+      query = std::move(*q);
+    } else {
+      const Scene scene = makeScene(*config, scene_seed, false);
+      Rng pick(scene_seed ^ 0x9E3779B97F4A7C15ULL);
+      query.image = scene.image;
+      query.objects = scene.boxes.size();
+      query.grasp = planning::graspAcross(scene.boxes[std::size_t(pick.integer(0, std::int64_t(scene.boxes.size()) - 1))]);
+    }
     PickPlaceRequest req;
-    req.scene = &scene.image;
+    req.scene = &query.image;
     req.seed = scene_seed;
-    req.grasp = planning::graspAcross(scene.boxes[std::size_t(pick.integer(0, std::int64_t(scene.boxes.size()) - 1))]);
-    const bool is_feasible = ikFeasible(planner, planner.sceneWorld(&scene.image), req.grasp);
+    req.grasp = query.grasp;
+    const bool is_feasible = ikFeasible(planner, planner.sceneWorld(&query.image), req.grasp);
     feasible += is_feasible;
 
     planning::PlanStats stats;
@@ -302,12 +377,14 @@ void runBenchmark(const PlanOptions& o) {
   log.saveResultsToStream(log_text);
   writeTextAtomically(out / "planning_benchmark.log", log_text.str());
 
-  const int n = o.benchmark;
+  const int n = o.benchmark - skipped;
   auto pct = [](double a, double b) { return b > 0 ? 100.0 * a / b : std::nan(""); };
   std::ostringstream t;
   t << std::fixed << std::setprecision(1);
   t << "| metric | value | target |\n|---|---|---|\n";
-  t << "| queries (grasps across random boxes, " << planner.settings().planner << ") | " << n << " | |\n";
+  t << "| queries (" << (o.world ? "o1 demo grasps in synthetic-world scenes" : "grasps across random boxes") << ", "
+    << planner.settings().planner << ") | " << n << " | |\n";
+  if (skipped) t << "| scenes skipped (no visible o1 grasp with depth) | " << skipped << " | |\n";
   t << "| IK-feasible queries | " << feasible << " | |\n";
   t << "| approach success, IK-feasible | " << approach_ok_feasible << "/" << feasible << " = "
     << pct(approach_ok_feasible, feasible) << " % | >= 99 % |\n";
@@ -348,6 +425,8 @@ void addPlanCommand(CLI::App& app, const GlobalOptions&) {
   cmd->add_flag("--empty-scene", o->empty_scene, "No boxes on the table");
   cmd->add_option("--benchmark", o->benchmark, "Benchmark N queries: success, time median and p95, dense validation")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--world", o->world, "Benchmark on synthetic-world scenes (o1's demonstrated grasp) instead of boxes");
+  cmd->add_option("--world-config", o->world_config, "World YAML for --world (default: the paper's world)");
   cmd->add_option("--out", o->out, "Output folder (picture, trajectory CSV, benchmark log and table)")->capture_default_str();
   cmd->callback([o] {
     planning::checkPlannerName(o->planner);
