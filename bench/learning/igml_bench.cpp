@@ -1,0 +1,94 @@
+// IGML speed on this machine (issue 4 targets: compact 5-shot adaptation <= 1 s, prediction
+// <= 50 ms per 448 x 448 image; ResNet-50-40 forward and one adaptation step measured).
+// Threads: FEWGRASP_BENCH_THREADS (default 1, the setting used while others share the machine).
+#include <cstdlib>
+
+#include <benchmark/benchmark.h>
+#include <torch/autograd.h>
+#include <torch/utils.h>
+
+#include "fewgrasp/learning/seed.h"
+#include "labels.h"
+#include "maml.h"
+#include "network.h"
+
+using namespace fewgrasp;
+using namespace fewgrasp::igml;
+
+namespace {
+
+int threads() {
+  const char* t = std::getenv("FEWGRASP_BENCH_THREADS");
+  return t ? std::atoi(t) : 1;
+}
+
+NetworkConfig config(const std::string& backbone) {
+  NetworkConfig c;
+  c.backbone = backbone;
+  if (backbone == "resnet50_40") {
+    c.norm = Norm::Batch;
+    c.head_channels = 256;
+  }
+  return c;
+}
+
+torch::Tensor supportLabels(int shots) {
+  std::vector<torch::Tensor> ys;
+  for (int i = 0; i < shots; ++i) {
+    PlanarGrasp a, b;
+    a.x = 100 + 10 * i; a.y = 200; a.angle_deg = 30; a.width_px = 40;
+    b.x = 300; b.y = 120 + 10 * i; b.angle_deg = 120; b.width_px = 80;
+    ys.push_back(makeLabels({BranchLabel{{a}}, BranchLabel{{b}}}, cv::Size(448, 448), LabelGeometry{}));
+  }
+  return torch::stack(ys);
+}
+
+void Predict(benchmark::State& state, const std::string& backbone) {
+  learning::setTorchThreads(threads());
+  torch::manual_seed(0);
+  Network net(config(backbone));
+  const auto w = net.initialWeights();
+  const torch::Tensor x = torch::rand({1, 4, 448, 448});
+  torch::NoGradGuard g;
+  for (auto _ : state) benchmark::DoNotOptimize(torch::sigmoid(net.forward(x, w)).sum().item<float>());
+  state.counters["params_M"] = double(net.parameterCount()) / 1e6;
+}
+
+void Adapt(benchmark::State& state, const std::string& backbone) {
+  learning::setTorchThreads(threads());
+  const int shots = int(state.range(0));
+  torch::manual_seed(0);
+  Network net(config(backbone));
+  const auto w = net.initialWeights();
+  const torch::Tensor x = torch::rand({shots, 4, 448, 448});
+  const torch::Tensor y = supportLabels(shots);
+  InnerLoop inner;
+  for (auto _ : state) benchmark::DoNotOptimize(adapt(net, w, x, y, inner, false).weights.back().sum().item<float>());
+}
+
+void MetaStep(benchmark::State& state, const std::string& backbone, bool second_order) {
+  learning::setTorchThreads(threads());
+  torch::manual_seed(0);
+  Network net(config(backbone));
+  auto w = net.initialWeights();
+  for (auto& t : w) t.requires_grad_(true);
+  const torch::Tensor sx = torch::rand({1, 4, 448, 448}), qx = torch::rand({4, 4, 448, 448});
+  const torch::Tensor sy = supportLabels(1), qy = supportLabels(4);
+  InnerLoop inner;
+  for (auto _ : state) {
+    const TaskLoss tl = taskLoss(net, w, sx, sy, qx, qy, inner, LossWeights{}, second_order);
+    const auto g = torch::autograd::grad({tl.meta_loss}, w, {}, false, false, true);
+    benchmark::DoNotOptimize(g.back().sum().item<float>());
+  }
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(Predict, compact, std::string("compact"))->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(Adapt, compact, std::string("compact"))->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(MetaStep, compact_second_order, std::string("compact"), true)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(MetaStep, compact_first_order, std::string("compact"), false)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(Predict, resnet50_40, std::string("resnet50_40"))->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(Adapt, resnet50_40, std::string("resnet50_40"))->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,6 @@
+# Internals of the IGML plugin, compiled in directly: network, labels, losses, MAML.
+set(_igml ${PROJECT_SOURCE_DIR}/plugins/policy/igml)
+fewgrasp_add_test(test_igml_core
+  SOURCES igml_core_test.cpp ${_igml}/network.cpp ${_igml}/labels.cpp ${_igml}/loss.cpp ${_igml}/maml.cpp
+  LIBRARIES fewgrasp_learning)
+target_include_directories(test_igml_core PRIVATE ${_igml})
