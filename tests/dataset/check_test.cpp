@@ -1,0 +1,92 @@
+// `dataset check`: a clean dataset passes; each kind of damage is reported, all at once.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/dataset/check.h"
+#include "test_dataset_fixture.h"
+
+namespace fs = std::filesystem;
+using namespace fewgrasp;
+using namespace fewgrasp::dataset;
+
+namespace {
+
+bool reported(const CheckReport& r, const std::string& file_part, const std::string& message_part, int line = -1) {
+  for (const auto& p : r.problems)
+    if (p.file.string().find(file_part) != std::string::npos && p.message.find(message_part) != std::string::npos &&
+        (line < 0 || p.line == line))
+      return true;
+  return false;
+}
+
+std::string dump(const CheckReport& r) {
+  std::string s;
+  for (const auto& p : r.problems) s += p.format() + "\n";
+  return s;
+}
+
+void replaceInFile(const fs::path& f, const std::string& from, const std::string& to) {
+  std::string text = readTextFile(f);
+  const auto pos = text.find(from);
+  ASSERT_NE(pos, std::string::npos) << from << " not in " << f;
+  text.replace(pos, from.size(), to);
+  std::ofstream(f, std::ios::binary) << text;
+}
+
+}  // namespace
+
+TEST(Check, GeneratedDatasetPasses) {
+  const CheckReport r = check(dataset_test::smallDataset());
+  EXPECT_TRUE(r.ok()) << dump(r);
+  EXPECT_EQ(r.tasks, 5u);
+  EXPECT_EQ(r.examples, 2u * 4 + 3u * 4);
+}
+
+TEST(Check, ReportsEveryProblemWithFileLineKeyAndValue) {
+  const fs::path d = dataset_test::tempFolder("damaged");
+  fs::copy(dataset_test::smallDataset(), d, fs::copy_options::recursive);
+  const fs::path task = d / "test1" / "task_000";
+  // 1. a missing image
+  fs::remove(task / "q00_rgb.png");
+  // 2. an image of the wrong size
+  cv::imwrite((task / "q01_rgb.png").string(), cv::Mat(100, 120, CV_8UC3, cv::Scalar(1, 2, 3)));
+  // 3. depth that is not 16-bit
+  cv::imwrite((task / "s00_depth.png").string(), cv::Mat(448, 448, CV_8UC1, cv::Scalar(9)));
+  // 4. an unknown key in a label (line 2)
+  replaceInFile(task / "s01_label.yaml", "id: s01\n", "id: s01\ncolour: red\n");
+  // 5. a grasp outside the image and 6. a target grasp off its object
+  const fs::path label = d / "train" / "task_000" / "e001_label.yaml";
+  {
+    std::string text = readTextFile(label);
+    const auto t = text.find("target_grasps:");
+    const auto x = text.find("x: ", t);
+    text.replace(x, text.find(',', x) - x, "x: 900.00");
+    const auto g = text.find("grasps:");  // the first object's first grasp
+    const auto y = text.find("y: ", g);
+    text.replace(y, text.find(',', y) - y, "y: 1.00");
+    std::ofstream(label, std::ios::binary) << text;
+  }
+  // 7. a task naming an object that does not exist
+  replaceInFile(d / "test2" / "task_000" / "task.yaml", "object: ", "object: ghost_");
+
+  const CheckReport r = check(d);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(reported(r, "q00_rgb.png", "missing")) << dump(r);
+  EXPECT_TRUE(reported(r, "q01_rgb.png", "expected the camera's 448x448")) << dump(r);
+  EXPECT_TRUE(reported(r, "s00_depth.png", "16-bit")) << dump(r);
+  EXPECT_TRUE(reported(r, "s01_label.yaml", "unknown key 'colour'", 3)) << dump(r);
+  EXPECT_TRUE(reported(r, "e001_label.yaml", "outside the 448x448 image")) << dump(r);
+  EXPECT_TRUE(reported(r, "e001_label.yaml", "off its object")) << dump(r);
+  EXPECT_TRUE(reported(r, "test2/task_000/task.yaml", "'ghost_")) << dump(r);
+  EXPECT_GE(r.problems.size(), 7u);
+}
+
+TEST(Check, NotADatasetFolder) {
+  const CheckReport r = check("/nonexistent/fewgrasp_dataset");
+  ASSERT_EQ(r.problems.size(), 1u);
+  EXPECT_NE(r.problems[0].message.find("not a directory"), std::string::npos);
+}
