@@ -133,6 +133,14 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   aug.swap_probability = p.get<double>("swap_probability");
   aug.validate();
   const bool augment = p.get<bool>("augment");
+  // Exchanging o1 and o2 and permuting colour channels change which object the task is
+  // about and what it looks like, so they are drawn once per task and applied to its support
+  // and query images alike; drawn per image they would make support and query disagree on
+  // the target (the task becomes unlearnable). Geometry and brightness vary per image.
+  const double swap_probability = aug.swap_probability;
+  const bool permute_channels = aug.permute_channels;
+  aug.swap_probability = 0.0;
+  aug.permute_channels = false;
   const dataset::Augmenter augmenter(aug);
 
   const std::size_t total_steps = std::size_t(p.get<std::int64_t>("steps"));
@@ -242,10 +250,20 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
 
   auto makeBatch = [&](const dataset::Task& task, Rng& rng) {
     const auto order = rng.permutation(task.training.size());
+    const bool swap = augment && rng.bernoulli(swap_probability);
+    cv::Vec3i channels(0, 1, 2);
+    if (augment && permute_channels) {
+      const auto pc = rng.permutation(3);
+      channels = cv::Vec3i(int(pc[0]), int(pc[1]), int(pc[2]));
+    }
     std::vector<torch::Tensor> sx, sy, qx, qy;
     for (int i = 0; i < k_shot + n_query; ++i) {
       dataset::ExampleData ex = task.training[order[i]].load(ds.camera());
-      if (augment) ex = augmenter.apply(ex, rng);
+      if (augment) {
+        ex = augmenter.apply(ex, rng);
+        if (swap) dataset::swapTargets(ex);
+        if (channels != cv::Vec3i(0, 1, 2)) dataset::adjustColour(ex.image.rgb, 1.0, cv::Vec3d(1, 1, 1), channels);
+      }
       const bool support = i < k_shot;
       std::vector<std::optional<BranchLabel>> branches(net_->config().branches);
       for (int b = 0; b < net_->config().branches; ++b) branches[b] = support ? supportBranch(ex, b) : queryBranch(ex, b);
