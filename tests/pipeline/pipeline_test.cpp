@@ -82,6 +82,10 @@ TEST(Pipeline, RunsEndToEndThroughPluginsAndWritesTheReport) {
   const std::string md = readTextFile(r.report_markdown);
   EXPECT_THAT(md, HasSubstr("**Episodes: 4/4 succeeded.**"));
   EXPECT_THAT(md, HasSubstr("| found | 4 |"));
+  // The executor's running headline figure: set after every episode, the last value stays.
+  ASSERT_EQ(r.summary.size(), 1u);
+  EXPECT_EQ(r.summary[0], (std::pair<std::string, std::string>{"found so far", "4/4"}));
+  EXPECT_THAT(md, HasSubstr("| found so far | 4/4 |"));
   fs::remove_all(s.output);
 }
 

@@ -25,9 +25,15 @@ void addRunCommand(CLI::App& app, const GlobalOptions&) {
     }
     const PipelineResult r = runPipeline(spec, registry());
     std::cout << "pipeline '" << spec.name << "': " << r.successes() << "/" << r.episodes.size()
-              << " episodes succeeded\n"
-              << "report:  " << r.report_markdown.string() << "\n"
+              << " episodes succeeded\n";
+    for (const auto& [k, v] : r.summary) std::cout << k << ": " << v << "\n";
+    std::cout << "report:  " << r.report_markdown.string() << "\n"
               << "results: " << r.results_csv.string() << "\n";
+    if (!r.figures.empty()) {
+      // Every picture, so that a person can open them straight from the terminal.
+      std::cout << "pictures (" << r.figures.size() << "):\n";
+      for (const auto& f : r.figures) std::cout << "  " << f.string() << "\n";
+    }
   });
 }
 

@@ -8,7 +8,7 @@ world::SyntheticEnvironment& syntheticWorld(Environment& environment, const std:
   auto* w = dynamic_cast<world::SyntheticEnvironment*>(&environment);
   if (!w)
     throw UsageError("executor '" + executor + "' acts on a synthetic world, but episode '" + environment.id() +
-                     "' comes from a scene without one; use the scene plugin synthetic_world");
+                     "' comes from a scene without one; use the scene plugin experiment_scenes");
   return *w;
 }
 

@@ -186,6 +186,13 @@ PipelineResult runPipeline(const PipelineSpec& spec, const plugin::Registry& reg
      << "| decoder | " << spec.decoder.plugin << " |\n| executor | " << spec.executor.plugin << " |\n";
   if (planner) md << "| planner | " << planner->describe() << " |\n";
   md << "\n**Episodes: " << result.successes() << "/" << result.episodes.size() << " succeeded.**\n\n";
+  result.summary = report.summary();
+  result.figures = report.figures();
+  if (!result.summary.empty()) {
+    md << "| summary | value |\n|---|---|\n";
+    for (const auto& [k, v] : result.summary) md << "| " << k << " | " << v << " |\n";
+    md << "\n";
+  }
   if (!columns.empty()) {
     md << "| metric | total |\n|---|---|\n";
     for (const auto& c : columns) md << "| " << c << " | " << totals[c] << " |\n";

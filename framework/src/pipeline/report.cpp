@@ -15,4 +15,13 @@ std::filesystem::path Report::addFigure(const std::string& name, const cv::Mat& 
 
 void Report::addNote(const std::string& line) { notes_.push_back(line); }
 
+void Report::setSummary(const std::string& name, const std::string& value) {
+  for (auto& [k, v] : summary_)
+    if (k == name) {
+      v = value;
+      return;
+    }
+  summary_.emplace_back(name, value);
+}
+
 }  // namespace fewgrasp

@@ -1,8 +1,8 @@
 #include "pick_executor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -12,6 +12,7 @@
 #include "fewgrasp/execution/container_locator.h"
 #include "fewgrasp/execution/episode.h"
 #include "fewgrasp/execution/frames.h"
+#include "fewgrasp/execution/grasp_outcome.h"
 #include "fewgrasp/execution/placement.h"
 #include "fewgrasp/execution/simulated_arm.h"
 
@@ -86,10 +87,18 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
 
   SimulatedArm arm(gripper_);
   std::vector<Eigen::Vector2d> failed_px;
-  std::set<std::string> picked_ids, placed_ids;
   std::map<std::string, int> outcomes;
+  // Copies of a kind of target share one object id, so picks are counted per lift, not per
+  // id: a true pick lifts a target from the table, a repick lifts anything back out of the
+  // container, and `settled` counts the targets now where they belong.
   int tries = 0, attempts = 0, true_picks = 0, false_picks = 0, repicks = 0, plan_failures = 0, in_row = 0, frames = 0;
+  int settled = 0;
   std::string stop = "attempt limit reached", last_failure;
+  auto insideContainer = [&](int object) {
+    if (place_ != PlaceMode::Container || object < 0) return false;
+    const int ci = w.scene().find(container_id);
+    return ci >= 0 && ci != object && containment(w.scene(), std::size_t(ci), std::size_t(object)) == Containment::Inside;
+  };
   std::vector<std::string> frame_paths;
   auto frame = [&](const RgbdImage& view, const DecodedGrasp& g, const cv::Scalar& colour, const std::string& what) {
     if (frames >= frames_) return;
@@ -100,6 +109,7 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
   };
 
   while (tries < max_attempts_) {
+    if (targets > 0 && settled >= targets) { stop = "every target placed"; break; }
     const Perception per = perceive(w, ctx.policy, ctx.decoder);
     const DecodedGrasp* g = bestGrasp(per.grasps, branch_, threshold_, failed_px, exclusion_px_);
     if (!g) { stop = fmt::format("no grasp at or above the threshold {:.2f}", threshold_); break; }
@@ -144,11 +154,14 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
       ++outcomes["plan_" + planning::toString(plan->status)];
       frame(per.view, *g, kColourFailure, why);
       last_failure = why;
-      if (++in_row >= max_failures_) break;
+      if (++in_row >= max_failures_) { stop = fmt::format("{} failed attempts in a row", in_row); break; }
       continue;
     }
 
     ++attempts;
+    // Whether the object about to be lifted already lies in the container (the outcome model
+    // is deterministic, so evaluating first names the object the arm will lift).
+    const bool from_container = insideContainer(evaluateGrasp(w.scene(), gripper_, *cmd).object);
     const GraspOutcome out = arm.grasp(w.scene(), *cmd);
     ++outcomes[toString(out.status)];
     if (!out.held()) {
@@ -162,21 +175,33 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
     failed_px.clear();  // the scene changed: earlier failures may now succeed
     const auto model = arm.held().model;
     const bool correct = isTarget(*model);
-    if (correct && picked_ids.count(model->id)) ++repicks;
-    else if (correct) { ++true_picks; picked_ids.insert(model->id); }
-    else ++false_picks;
+    if (from_container) {
+      ++repicks;
+      if (correct) --settled;
+    } else if (correct) {
+      ++true_picks;
+    } else {
+      ++false_picks;
+    }
     const PlaceResult placed = arm.place(w.scene(), place_xy, place_yaw);
     bool placed_ok = true;
     std::string where = "into the bin";
     if (place_ == PlaceMode::Container) {
       const int ci = w.scene().find(container_id);
-      const Containment c = ci < 0 ? Containment::Outside : containment(w.scene(), std::size_t(ci), placed.index);
-      placed_ok = c == Containment::Inside;
-      where = fmt::format("placed {} {}", toString(c), container_id);
+      if (model->id == container_id || ci == int(placed.index)) {
+        // The container itself was lifted (a false pick): it was set down again, nothing is in it.
+        placed_ok = false;
+        where = fmt::format("the container {} itself was lifted and set down", container_id);
+      } else {
+        const Containment c = ci < 0 ? Containment::Outside : containment(w.scene(), std::size_t(ci), placed.index);
+        placed_ok = c == Containment::Inside;
+        where = fmt::format("placed {} {}", toString(c), container_id);
+      }
     }
-    if (correct && placed_ok) placed_ids.insert(model->id);
-    frame(per.view, *g, correct ? kColourSuccess : kColourTarget,
-          fmt::format("{} {} ({}), {}", correct ? "picked" : "WRONG object", model->id, out.part, where));
+    if (correct && placed_ok) ++settled;
+    frame(per.view, *g, correct && !from_container ? kColourSuccess : kColourTarget,
+          fmt::format("{} {} ({}), {}", from_container ? "REPICKED from the container" : correct ? "picked" : "WRONG object",
+                      model->id, out.part, where));
     last_failure.clear();
   }
   if (frames_ > 0) {
@@ -185,30 +210,40 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
     frame_paths.push_back(ctx.report.addFigure(fmt::format("pick_e{:03d}_end", ctx.episode_index), end).string());
   }
 
-  total_true_ += true_picks;
+  // A target dropped beside the container stays on the table and may be picked again:
+  // recall counts at most every target once.
+  const int picked_targets = std::min(true_picks, targets);
+  total_true_ += picked_targets;
   total_false_ += false_picks;
   total_targets_ += targets;
-  total_placed_ += double(placed_ids.size());
+  total_placed_ += settled;
   const double precision = total_true_ + total_false_ > 0 ? total_true_ / (total_true_ + total_false_) : 0.0;
   const double recall = total_targets_ > 0 ? total_true_ / total_targets_ : 0.0;
   spdlog::info("pick: so far precision {:.1f}% ({}/{} picks of targets), recall {:.1f}% ({}/{} targets picked), "
                "{} placed; frames: {}",
                100 * precision, total_true_, total_true_ + total_false_, 100 * recall, total_true_, total_targets_,
                total_placed_, frame_paths.empty() ? std::string("none") : frame_paths.back());
+  ctx.report.setSummary("precision", total_true_ + total_false_ > 0
+                                         ? fmt::format("{:.1f} % ({}/{} lifted objects were targets)", 100 * precision,
+                                                       total_true_, total_true_ + total_false_)
+                                         : std::string("undefined (nothing was lifted)"));
+  ctx.report.setSummary("recall", fmt::format("{:.1f} % ({}/{} targets picked)", 100 * recall, total_true_,
+                                              total_targets_));
+  ctx.report.setSummary("placed", fmt::format("{}/{} targets where they belong", total_placed_, total_targets_));
   writeTextAtomically(ctx.report.outputDir() / "precision_recall.csv",
                       fmt::format("episodes,true_picks,false_picks,targets,placed,precision,recall\n{},{},{},{},{},{:.4f},{:.4f}\n",
                                   ctx.episode_index + 1, total_true_, total_false_, total_targets_, total_placed_,
                                   precision, recall));
 
   EpisodeResult r;
-  r.success = targets > 0 && int(placed_ids.size()) == targets && false_picks == 0;
+  r.success = targets > 0 && settled == targets && false_picks == 0;
   r.metrics = {{"targets", double(targets)},       {"attempts", double(attempts)},
-               {"true_picks", double(true_picks)}, {"false_picks", double(false_picks)},
-               {"placed", double(placed_ids.size())}, {"repicks", double(repicks)},
+               {"true_picks", double(picked_targets)}, {"false_picks", double(false_picks)},
+               {"placed", double(settled)}, {"repicks", double(repicks)},
                {"plan_failures", double(plan_failures)}};
   for (const auto& [k, v] : outcomes) r.metrics.emplace_back("grasp_" + k, double(v));
-  r.message = fmt::format("{}/{} targets picked, {} placed, {} wrong, {} attempts; stopped: {}{}", true_picks, targets,
-                          placed_ids.size(), false_picks, attempts, stop,
+  r.message = fmt::format("{}/{} targets picked, {} placed, {} wrong, {} repicked, {} attempts; stopped: {}{}",
+                          picked_targets, targets, settled, false_picks, repicks, attempts, stop,
                           last_failure.empty() ? "" : "; last failure: " + last_failure);
   return r;
 }

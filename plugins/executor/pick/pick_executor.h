@@ -23,8 +23,10 @@ enum class TargetRule {
 
 /// Adapts on the support set, then repeatedly: observe, decode, take the most confident o1
 /// grasp at or above the threshold, plan (when a planner is given), execute it with the grasp
-/// outcome model, place what was lifted and look again, until no grasp reaches the threshold,
-/// the table holds no target or the attempts run out. Counts precision and recall.
+/// outcome model, place what was lifted and look again, until every target is placed, no
+/// grasp reaches the threshold, grasps fail `max_failures` times in a row or the attempts run
+/// out. Counts precision and recall per lift: identical copies of a target share one object
+/// id and each counts; lifting something back out of the container is a repick.
 class PickExecutor : public Executor {
  public:
   explicit PickExecutor(const plugin::Params& params);

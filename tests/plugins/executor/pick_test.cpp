@@ -135,6 +135,51 @@ TEST(PickExecutor, APhysicalFailureIsCountedByCauseAndNotRepeatedOnTheSameSpot) 
   EXPECT_EQ(r.env->scene().find("target"), 0);
 }
 
+TEST(PickExecutor, IdenticalCopiesAreEachCountedAndTheEpisodeEndsWhenAllArePlaced) {
+  // Two copies of one target share its object id, as experiment_scenes builds them.
+  world::Scene s;
+  const auto copy = block("target", 0.04, 0.025, 0.02);
+  s.add(copy, {0.40, 0.08, 0.0, 0.0});
+  s.add(copy, {0.40, 0.15, 0.0, 0.0});
+  s.add(box("bin"), {0.50, -0.08, 0.0, 0.0});
+  const DecodedGrasp first = decoded(0, 0.40, 0.08, 0.02, kAcrossX, 0.03, 0.95);
+  const DecodedGrasp second = decoded(0, 0.40, 0.15, 0.02, kAcrossX, 0.03, 0.9);
+  const PickRun r = runPick({first, second, boxGrasp()}, nullptr, params({}), "copies", std::move(s));
+  EXPECT_EQ(metric(r.result, "targets"), 2);
+  EXPECT_EQ(metric(r.result, "true_picks"), 2) << r.result.message;
+  EXPECT_EQ(metric(r.result, "repicks"), 0) << r.result.message;
+  EXPECT_EQ(metric(r.result, "placed"), 2) << r.result.message;
+  EXPECT_TRUE(r.result.success) << r.result.message;
+  EXPECT_NE(r.result.message.find("every target placed"), std::string::npos) << r.result.message;
+}
+
+TEST(PickExecutor, LiftingAnObjectBackOutOfTheContainerIsARepickNotAPick) {
+  // The target already lies in the box; the only confident grasp is on it, inside the box.
+  world::Scene s;
+  s.add(box("bin"), {0.50, -0.08, 0.0, 0.0});
+  s.add(block("target", 0.04, 0.025, 0.02), {0.50, -0.08, 0.0, 0.0});
+  s.add(block("target", 0.04, 0.025, 0.02), {0.40, 0.15, 0.0, 0.0});
+  const DecodedGrasp in_box = decoded(0, 0.50, -0.08, 0.024, kAcrossX, 0.03, 0.95);
+  const PickRun r = runPick({in_box, boxGrasp()}, nullptr, params({{"max_attempts", std::int64_t(1)}}), "repick",
+                            std::move(s));
+  EXPECT_EQ(metric(r.result, "attempts"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "repicks"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "true_picks"), 0) << r.result.message;
+  EXPECT_FALSE(r.result.success);
+}
+
+TEST(PickExecutor, LiftingTheContainerItselfIsAFalsePick) {
+  // Branch o1 points at the box's wall: the box is lifted, set down again, and counted wrong.
+  const DecodedGrasp wall_as_o1 = decoded(0, 0.50, -0.08 + 0.042, 0.045, kAcrossX, 0.028, 0.95);
+  const PickRun r = runPick({wall_as_o1, boxGrasp()}, nullptr, params({{"max_attempts", std::int64_t(1)}}),
+                            "lift_container");
+  EXPECT_EQ(metric(r.result, "attempts"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "false_picks"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "true_picks"), 0) << r.result.message;
+  EXPECT_EQ(metric(r.result, "placed"), 0) << r.result.message;
+  EXPECT_FALSE(r.result.success);
+}
+
 TEST(PickExecutor, IntoTheBinWithIndiscriminateTargets) {
   const DecodedGrasp other = decoded(0, 0.33, -0.05, 0.02, kAcrossX, 0.035, 0.85);
   const PickRun r = runPick({targetGrasp(), other}, nullptr,

@@ -5,7 +5,7 @@
 ///     seed: 7
 ///     output: out/pick_demo          # relative to this file's folder
 ///     episodes: 10                   # optional; default: every episode of the scene
-///     scene:    { plugin: synthetic_world, params: { ... } }
+///     scene:    { plugin: experiment_scenes, params: { scenario: pick_place } }
 ///     policy:   { plugin: igml_p,          params: { checkpoint: ../models/igml_p.pt } }
 ///     decoder:  { plugin: single,          params: { threshold: 0.8 } }
 ///     planner:  { plugin: ompl_ur5 }     # optional
@@ -48,6 +48,8 @@ PipelineSpec loadPipeline(const std::filesystem::path& file, const plugin::Regis
 struct PipelineResult {
   std::vector<EpisodeResult> episodes;
   std::filesystem::path report_markdown, results_csv;
+  std::vector<std::pair<std::string, std::string>> summary;  ///< the executor's headline figures
+  std::vector<std::filesystem::path> figures;                ///< every PNG the run wrote
   int successes() const;
 };
 

@@ -2,6 +2,7 @@
 /// @file The output folder of a run: figures, tables and the Markdown report.
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -17,13 +18,20 @@ class Report {
   std::filesystem::path addFigure(const std::string& name, const cv::Mat& rgb);
   /// Adds a line to the report's notes section.
   void addNote(const std::string& line);
+  /// Sets a headline figure of the whole run (e.g. "precision" -> "93.4 % (57/61)"), shown at
+  /// the top of report.md and printed by `fewgrasp run`; setting a name again replaces its
+  /// value, so an executor can keep a running total up to date after every episode.
+  void setSummary(const std::string& name, const std::string& value);
   const std::vector<std::filesystem::path>& figures() const { return figures_; }
   const std::vector<std::string>& notes() const { return notes_; }
+  /// Headline figures in the order they were first set.
+  const std::vector<std::pair<std::string, std::string>>& summary() const { return summary_; }
 
  private:
   std::filesystem::path dir_;
   std::vector<std::filesystem::path> figures_;
   std::vector<std::string> notes_;
+  std::vector<std::pair<std::string, std::string>> summary_;
 };
 
 }  // namespace fewgrasp
