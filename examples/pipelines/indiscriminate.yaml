@@ -2,9 +2,8 @@
 # adaptation: issue 5 item 3) through the single decoder, one object alone on the table at a random
 # pose, one grasp per trial, success = lifted and dropped into the bin. 200 trials.
 # Paper (real UR5, 20 objects x 10 random poses): 185/200 = 92.5 %.
-# DIFFERENCE: experiment_scenes builds a new object instance for every episode (cycling over its 12
-# single-object families), so this is 200 random objects at random poses, not 20 fixed objects
-# seen 10 times each.
+# As in the paper: 20 fixed objects (from the 12 single-object families, cycled), each shown
+# alone at 10 random poses (objects: 20, episode i shows object i % 20).
 #   build/bin/fewgrasp run examples/pipelines/indiscriminate.yaml
 # Success rate = the "Episodes: N/200 succeeded" line of out/indiscriminate/report.md; failure
 # causes (grasp_slipped, grasp_damaged, ...) are totalled there and listed in results.csv.
@@ -18,6 +17,7 @@ scene:
   params:
     scenario: single            # hammer, shuttlecock, bottle, mug, light_bulb, toy_animal, ... (cycled)
     episodes: 200
+    objects: 20                 # 20 distinct objects x 10 poses
     distractors: 0
     support: 0                  # nothing is demonstrated
 policy:

@@ -82,6 +82,10 @@ plugin::ParamSchema ExperimentScenes::schema() {
   s.integer("seed", 1, "world seed: objects and arrangements (the pipeline seed varies them too)").atLeast(0);
   s.texts("families", std::vector<std::string>{},
           "target families, cycled over episodes (empty: the scenario's own; clutter: the families drawn from)");
+  s.integer("objects", 0,
+            "single: distinct objects; episode i shows object i % objects at a new random pose (0: a new object "
+            "every episode)")
+      .range(0, 100000);
   s.integer("support", 5, "support examples rendered per episode").range(0, 20);
   s.integer("copies", 2, "pick_place: identical copies of the target kind in the scene").range(1, 6);
   s.integer("distractors", -1,
@@ -96,7 +100,7 @@ plugin::ParamSchema ExperimentScenes::schema() {
 
 ExperimentScenes::ExperimentScenes(const plugin::Params& p)
     : scenario_name_(p.get<std::string>("scenario")), episodes_(p.get<int>("episodes")),
-      support_(p.get<int>("support")), copies_(p.get<int>("copies")), distractors_(p.get<int>("distractors")),
+      objects_(p.get<int>("objects")), support_(p.get<int>("support")), copies_(p.get<int>("copies")), distractors_(p.get<int>("distractors")),
       world_seed_(std::uint64_t(p.get<std::int64_t>("seed"))), noise_(p.get<bool>("noise")) {
   const std::string& s = scenario_name_;
   scenario_ = s == "pick_place" ? Scenario::PickPlace
@@ -126,7 +130,11 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
     throw UsageError(fmt::format("experiment_scenes: episode {} of {}", index, episodes_));
   Rng rng = Rng(world_seed_ * 0x9E3779B97F4A7C15ULL ^ seed).fork(index);
   Rng objects = rng.fork(1);
-  const std::string& kind = families_[index % families_.size()];
+  // With a fixed object set (single), the object depends only on the world seed and its
+  // number, so every pose of one object shows the same instance.
+  const std::size_t object_number = objects_ > 0 ? index % std::size_t(objects_) : index;
+  const std::string& kind = families_[object_number % families_.size()];
+  Rng target_rng = objects_ > 0 ? Rng(world_seed_ * 0x9E3779B97F4A7C15ULL).fork(1000 + object_number) : objects;
   Setup s;
   // Distractors from families other than the targets'.
   auto pool = [&](int n, const std::vector<std::string>& exclude) {
@@ -152,7 +160,8 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
     }
     case Scenario::Single:
     case Scenario::Upright: {
-      const ModelPtr target = build(kind, kind + "_target", objects);
+      const ModelPtr target = build(kind, objects_ > 0 ? fmt::format("{}_{:02d}", kind, object_number) : kind + "_target",
+                                    scenario_ == Scenario::Single ? target_rng : objects);
       s.targets = {target};
       s.points = {0};
       pool(std::max(8, 2 * distractors_), {kind, "box"});

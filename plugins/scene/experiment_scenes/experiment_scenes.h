@@ -34,7 +34,7 @@ class ExperimentScenes : public SceneSource {
  private:
   Scenario scenario_;
   std::string scenario_name_;
-  int episodes_, support_, copies_, distractors_;
+  int episodes_, objects_, support_, copies_, distractors_;
   std::uint64_t world_seed_;
   std::vector<std::string> families_;
   world::Clutter clutter_;
