@@ -128,7 +128,18 @@ std::vector<ObjectTruth> labelScene(const Scene& scene, const RenderResult& rend
     t.family = scene.objects[i].model->family;
     for (int b = 0; b < 2; ++b)
       if (t.object_id == target_ids[b]) t.branch = b;
-    t.grasps = objectGrasps(scene, i, camera);
+    // A label the camera cannot see is not a label: an object at the image border keeps only
+    // the designated grasps (and second points) that lie inside the image. Targets are kept
+    // fully inside by the arrangement (see targetProblem).
+    const cv::Size size = render.instances.size();
+    auto inside = [&](const Eigen::Vector2d& p) {
+      return size.width <= 0 || (p.x() >= 0 && p.y() >= 0 && p.x() < size.width && p.y() < size.height);
+    };
+    for (ImageGrasp& g : objectGrasps(scene, i, camera)) {
+      if (!inside({g.grasp.x, g.grasp.y})) continue;
+      if (g.second_point_px && !inside(*g.second_point_px)) g.second_point_px.reset();
+      t.grasps.push_back(std::move(g));
+    }
     if (t.branch >= 0) t.target_grasps = pointGrasps(scene, i, target_points[t.branch], camera);
     if (i < render.visibility.size()) t.visible_fraction = render.visibility[i].fraction();
     out.push_back(std::move(t));
