@@ -1,3 +1,7 @@
 fewgrasp_add_test(test_cli SOURCES cli_test.cpp
   ENVIRONMENT "FEWGRASP_PLUGIN_PATH=${FEWGRASP_FIXTURE_DIR}/good")
 add_dependencies(test_cli fewgrasp_cli fixture_colour_world)
+
+# The shipped examples against the real plugins (all of them are built by the default target).
+fewgrasp_add_test(test_examples SOURCES examples_test.cpp)
+add_dependencies(test_examples fewgrasp_cli)
