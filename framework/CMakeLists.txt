@@ -45,6 +45,10 @@ set_target_properties(fewgrasp PROPERTIES EXPORT_NAME fewgrasp)
 install(TARGETS fewgrasp fewgrasp_warnings EXPORT fewgraspTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fewgrasp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The torch-based learning library is needed by the installed policy plugins; it is not part
+# of the exported package (an out-of-tree plugin that trains links Torch itself).
+set_target_properties(fewgrasp_learning PROPERTIES INSTALL_RPATH "$ORIGIN")
+install(TARGETS fewgrasp_learning LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/fewgrasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT fewgraspTargets NAMESPACE fewgrasp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fewgrasp)
 include(CMakePackageConfigHelpers)

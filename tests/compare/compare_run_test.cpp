@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/dataset/generator.h"
@@ -17,7 +20,8 @@ namespace fs = std::filesystem;
 
 class CompareEndToEnd : public ::testing::Test {
  protected:
-  static fs::path root() { return fs::temp_directory_path() / "fewgrasp_compare_e2e"; }
+  // One folder per test process: ctest runs the tests of this suite in parallel processes.
+  static fs::path root() { return fs::temp_directory_path() / ("fewgrasp_compare_e2e_" + std::to_string(::getpid())); }
   static void SetUpTestSuite() {
     fs::remove_all(root());
     const auto cfg = world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml");

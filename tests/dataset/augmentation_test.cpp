@@ -130,7 +130,7 @@ TEST(Augmenter, AugmentedLabelsStillLandOnTheirObjects) {
   int swaps = 0, n = 0;
   for (const auto& t : d.tasks("train")) {
     const ExampleData e = t.training[0].load(d.camera());
-    for (std::uint64_t seed = 0; seed < 10; ++seed, ++n) {
+    for (std::uint64_t seed = 0; seed < 40; ++seed, ++n) {
       Rng rng(seed);
       const ExampleData a = aug.apply(e, rng);
       EXPECT_EQ(a.image.rgb.size(), e.image.rgb.size());

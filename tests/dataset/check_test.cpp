@@ -65,7 +65,9 @@ TEST(Check, ReportsEveryProblemWithFileLineKeyAndValue) {
     const auto t = text.find("target_grasps:");
     const auto x = text.find("x: ", t);
     text.replace(x, text.find(',', x) - x, "x: 900.00");
-    const auto g = text.find("grasps:");  // the first object's first grasp
+    // The next object's target grasp (the check judges "on the object" for target grasps).
+    const auto g = text.find("target_grasps:", t + 1);
+    ASSERT_NE(g, std::string::npos) << label;
     const auto y = text.find("y: ", g);
     text.replace(y, text.find(',', y) - y, "y: 1.00");
     std::ofstream(label, std::ios::binary) << text;

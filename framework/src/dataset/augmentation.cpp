@@ -86,6 +86,10 @@ void warpLabel(GraspLabel& g, const PixelTransform& t) {
 
 ExampleData warpExample(const ExampleData& e, const PixelTransform& t) {
   ExampleData out = e;
+  // The copy shares pixel buffers with `e`; warping into a shared buffer would read pixels it
+  // has already overwritten (cv::warpAffine does not work in place), so start from empty ones.
+  out.image.rgb = cv::Mat();
+  out.image.depth = cv::Mat();
   const cv::Size size = e.image.rgb.size();
   const cv::Mat M(t.forward);
   cv::warpAffine(e.image.rgb, out.image.rgb, M, size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);

@@ -250,7 +250,7 @@ TEST(Maml, LearnedRatesReceiveAMetaGradient) {
   }
 }
 
-TEST(Adaptation, OneStepRaisesConfidenceAtTheDemonstrationAndLowersItElsewhere) {
+TEST(Adaptation, OneStepRaisesTheDemonstratedCellAndBackgroundWeightLowersTheRest) {
   torch::manual_seed(11);
   NetworkConfig c = tinyConfig();
   c.compact_channels = {4, 8, 8, 8};
@@ -265,20 +265,31 @@ TEST(Adaptation, OneStepRaisesConfidenceAtTheDemonstrationAndLowersItElsewhere) 
   demo.x = 40; demo.y = 24; demo.angle_deg = 60; demo.width_px = 32;
   const torch::Tensor y = makeLabels({BranchLabel{{demo}}, std::nullopt}, cv::Size(64, 64), LabelGeometry{})
                               .unsqueeze(0);
-  InnerLoop inner;
-  inner.lr = 2.0;  // the loss is a mean over 18 x 4 x 4 cells, so a step needs a large rate
-  inner.loss = {9.0, 9.0, 0.0};  // positives and background (IGML-PN style)
-  const Adaptation a = adapt(net, theta, x, y, inner, false);
-  torch::NoGradGuard g;
+  const torch::Tensor background = (y[0][2] == 0);
+  torch::NoGradGuard no_grad;
   const torch::Tensor before = torch::sigmoid(net.forward(x, theta))[0];
-  const torch::Tensor after = torch::sigmoid(net.forward(x, a.weights))[0];
-  // Demonstrated channels (bin 2, width class 0 of branch o1) at the demonstrated cell rise...
-  EXPECT_GT(after[2][1][2].item<float>(), before[2][1][2].item<float>() + 0.05f);
-  EXPECT_GT(after[6][1][2].item<float>(), before[6][1][2].item<float>() + 0.05f);
-  // ...and the background cells of those channels fall on average.
-  const torch::Tensor mask = (y[0][2] == 0);
-  EXPECT_LT(after[2].masked_select(mask).mean().item<float>(), before[2].masked_select(mask).mean().item<float>() - 0.05f);
-  EXPECT_LT(after[6].masked_select(mask).mean().item<float>(), before[6].masked_select(mask).mean().item<float>() - 0.05f);
+  auto adapted = [&](LossWeights w) {
+    torch::AutoGradMode grad_on(true);
+    InnerLoop inner;
+    inner.lr = 30.0;  // as the shipped configs: the loss is a mean over all cells, so a step needs a large rate
+    inner.loss = w;
+    const Adaptation a = adapt(net, theta, x, y, inner, false);
+    torch::NoGradGuard g;
+    return torch::sigmoid(net.forward(x, a.weights))[0];
+  };
+  // IGML-P (positives only) and IGML-PN (negatives at 1/100) weights: the demonstrated
+  // channels (bin 2 and width class 0 of branch o1) rise at the demonstrated cell. (On random
+  // features a step moves every cell of a channel alike, mostly through the bias; telling the
+  // demonstrated object from others is what meta-training gives the features.)
+  for (const LossWeights w : {LossWeights{0.0, 9.0, 0.0}, LossWeights{0.09, 9.0, 0.0}}) {
+    const torch::Tensor p = adapted(w);
+    for (int ch : {2, 6})
+      EXPECT_GT((p[ch][1][2] - before[ch][1][2]).item<float>(), 0.05f) << "channel " << ch << " kappa " << w.kappa;
+  }
+  // With background weighted as much as positives, the background of those channels falls.
+  const torch::Tensor pn = adapted({9.0, 9.0, 0.0});
+  for (int ch : {2, 6})
+    EXPECT_LT((pn[ch] - before[ch]).masked_select(background).mean().item<float>(), -0.05f) << "channel " << ch;
 }
 
 TEST(Adam, FirstStepMovesEachParameterByTheLearningRate) {
