@@ -46,8 +46,11 @@ install(TARGETS fewgrasp fewgrasp_warnings EXPORT fewgraspTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fewgrasp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The torch-based learning library is needed by the installed policy plugins; it is not part
-# of the exported package (an out-of-tree plugin that trains links Torch itself).
-set_target_properties(fewgrasp_learning PROPERTIES INSTALL_RPATH "$ORIGIN")
+# of the exported package (an out-of-tree plugin that trains links Torch itself). It needs no
+# RPATH: the libfewgrasp it links is the one already loaded by the program.
+# Built with its install RPATH ($ORIGIN: libfewgrasp lies beside it in both trees), so the
+# install step copies it unchanged (CMake's RPATH rewrite stumbles on Torch's link line).
+set_target_properties(fewgrasp_learning PROPERTIES BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN")
 install(TARGETS fewgrasp_learning LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/fewgrasp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT fewgraspTargets NAMESPACE fewgrasp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fewgrasp)
