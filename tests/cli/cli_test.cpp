@@ -2,28 +2,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
-#include <sys/wait.h>
+#include <string>
+
+#include "cli_runner.h"
 
 namespace {
-const std::string kCli = std::string(FEWGRASP_BINARY_DIR) + "/bin/fewgrasp";
+using fewgrasp::test::CliRun;
+using fewgrasp::test::runCli;
 const std::string kData = std::string(FEWGRASP_SOURCE_DIR) + "/tests/pipeline/data/";
 
-struct CliRun {
-  int exit_code;
-  std::string output;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = kCli + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), int(buf.size()), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CliRun run(const std::string& args) { return runCli(args); }
 }  // namespace
 
 using ::testing::HasSubstr;
