@@ -1,6 +1,6 @@
 # Training of the shipped GR-ConvNet checkpoint (models/grconvnet.pt).
 #   fewgrasp dataset generate examples/datasets/default.yaml --out build-grconv/datasets/default
-#   fewgrasp train plugins/policy/grconvnet/train_grconvnet.yaml --threads 1
+#   fewgrasp train plugins/policy/grconvnet/train_grconvnet.yaml --threads 2
 # Paths are relative to this file. Labels: every designated grasp of every object in each
 # training image (indiscriminate), drawn as GR-ConvNet's middle-third rectangles.
 seed: 1
@@ -15,8 +15,8 @@ policy:
 training:
   dataset: ../../../build-grconv/datasets/default
   split: train
-  steps: 100000           # bounded by time_limit_minutes on this shared 2-core machine
-  time_limit_minutes: 24
+  steps: 40               # a fixed step count keeps training deterministic (a time limit would not);
+                          # 10 to 25 s per batch of 8 here, so 40 steps fit the time left (see docs/RESULTS.md)
   batch_size: 8
   learning_rate: 0.001
   checkpoint_every: 25
