@@ -2,11 +2,11 @@
 # Each episode shows the robot five rendered demonstrations of a kind of target (two identical
 # copies on the table among six distractors) and of its box; the shipped IGML-P adapts on them
 # (one inner step), then the pick executor looks, takes the most confident o1 grasp at or above
-# 0.8, plans it for the UR5, grasps with the physical outcome model, puts what it lifted into the
-# box that branch o2 found, and looks again.
-# Paper (real UR5, 10 runs): precision 93.4 %, recall 87.1 % at threshold 0.8. This demo runs
-# five episodes (one per target kind), about 1-3 minutes on 2 cores; the full experiment is
-# examples/pipelines/pick_place_1.yaml.
+# the threshold, plans it for the UR5, grasps with the physical outcome model, puts what it
+# lifted into the box that branch o2 found, and looks again.
+# Paper (real UR5, 10 runs): precision 93.4 %, recall 87.1 % at threshold 0.8 (see the note at
+# the threshold below). This demo runs five episodes (one per target kind), well under a minute
+# on 2 cores; the full experiment is examples/pipelines/pick_place_1.yaml.
 #   build/bin/fewgrasp run examples/pick_and_place/demo.yaml       (or scripts/demo.sh)
 # Prints precision and recall after each episode and the frames written; the report is
 # out/demo/report.md (+ results.csv, precision_recall.csv, figures/*.png).
@@ -39,7 +39,11 @@ executor:
   plugin: pick
   params:
     shots: 5
-    threshold: 0.8              # the paper's pick-or-skip confidence
+    # The paper picks at confidence >= 0.8. The compact IGML-P shipped here, trained for 30
+    # minutes on 2 cores, is far less confident (its maxima are about 0.3 to 0.45), so at 0.8
+    # it skips every grasp (measured: recall 0/10). The demo uses 0.3 to show the whole loop;
+    # examples/pipelines/pick_place_1.yaml keeps the paper's 0.8. See docs/RESULTS.md.
+    threshold: 0.3
     targets: family             # any copy of the demonstrated kind counts
     place: container            # into the box found by branch o2
     max_attempts: 6

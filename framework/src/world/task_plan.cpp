@@ -133,7 +133,7 @@ std::vector<ObjectTruth> labelScene(const Scene& scene, const RenderResult& rend
     // fully inside by the arrangement (see targetProblem).
     const cv::Size size = render.instances.size();
     auto inside = [&](const Eigen::Vector2d& p) {
-      return size.width <= 0 || (p.x() >= 0 && p.y() >= 0 && p.x() < size.width && p.y() < size.height);
+      return size.width <= 0 || (p.x() >= 0 && p.y() >= 0 && p.x() <= size.width - 1 && p.y() <= size.height - 1);
     };
     for (ImageGrasp& g : objectGrasps(scene, i, camera)) {
       if (!inside({g.grasp.x, g.grasp.y})) continue;
