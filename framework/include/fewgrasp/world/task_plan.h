@@ -1,6 +1,6 @@
 #pragma once
 /// @file Tasks of a world (which objects, which points, which scenes) and the rendering of
-/// their examples; shared by the dataset generator and the synthetic_world scene plugin.
+/// their examples; shared by the dataset generator and the experiment_scenes scene plugin.
 #include <array>
 #include <cstdint>
 #include <memory>
