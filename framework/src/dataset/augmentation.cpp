@@ -162,8 +162,12 @@ ExampleData Augmenter::apply(const ExampleData& e, Rng& rng) const {
     out = warpExample(e, PixelTransform::compose(size, tu, tv, rot, zoom, quarter, fu, fv));
     ok = labelsUsable(out, o.keep_inside_margin_px);
   }
-  if (!ok) out = e;  // every draw pushed a target out: keep the geometry, still vary colour
-  if (&out.image.rgb.data == &e.image.rgb.data || out.image.rgb.data == e.image.rgb.data) out.image.rgb = e.image.rgb.clone();
+  if (!ok) {
+    // Every draw pushed a target out: keep the geometry, still vary colour (on a copy of the
+    // pixels, since adjustColour works in place; a warped image already has its own buffer).
+    out = e;
+    out.image.rgb = e.image.rgb.clone();
+  }
   const double b = 1.0 + rng.uniform(-o.max_brightness, o.max_brightness);
   cv::Vec3d gains;
   for (int c = 0; c < 3; ++c) gains[c] = 1.0 + rng.uniform(-o.max_channel_gain, o.max_channel_gain);
