@@ -285,17 +285,21 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
                     std::chrono::milliseconds(1000 * p.get<std::int64_t>("progress_seconds")));
   const std::size_t first_step = step;
   double meta_sum = 0, adapt_sum = 0;
+  double data_seconds = 0, compute_seconds = 0;  // where the time goes (loading + augmenting vs the network)
   int window = 0;
   double last_val = std::numeric_limits<double>::quiet_NaN(), last_meta = 0, last_adapt = 0;
   const int log_every = p.get<int>("log_every"), validate_every = p.get<int>("validate_every");
   const int checkpoint_every = p.get<int>("checkpoint_every");
+  const auto loop_start = std::chrono::steady_clock::now();
   while (step < steps_this_run) {
     Rng rng = base_rng.fork(step);  // per-step stream: resuming reproduces the same batches
     torch::Tensor loss;
     double adaptive = 0;
     for (int t = 0; t < p.get<int>("tasks_per_step"); ++t) {
       const dataset::Task& task = *train_tasks[std::size_t(rng.integer(0, std::int64_t(train_tasks.size()) - 1))];
+      const auto t0 = std::chrono::steady_clock::now();
       const Batch b = makeBatch(task, rng);
+      data_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       TaskLoss tl = taskLoss(*net_, theta_, b.sx, b.sy, b.qx, b.qy, inner_, meta_loss, second_order, rates_);
       loss = loss.defined() ? loss + tl.meta_loss : tl.meta_loss;
       adaptive += tl.adaptive_loss;
@@ -304,6 +308,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     clipGradients(grads, grad_clip);
     adam.step(params, grads);
     ++step;
+    compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count() - data_seconds;
     const double tasks = p.get<int>("tasks_per_step");
     meta_sum += loss.item<double>() / tasks;
     adapt_sum += adaptive / tasks;
@@ -330,6 +335,9 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     progress.update(step - first_step, extra);
   }
   progress.finish();
+  if (step > first_step)
+    spdlog::info("per step: {:.0f} ms loading and augmenting, {:.0f} ms network and validation",
+                 1000.0 * data_seconds / double(step - first_step), 1000.0 * compute_seconds / double(step - first_step));
   TrainingSummary s;
   s.steps = step;
   if (step >= total_steps) {

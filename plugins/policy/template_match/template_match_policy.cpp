@@ -114,6 +114,33 @@ void TemplateMatchPolicy::reset() { templates_.clear(); }
 
 namespace {
 
+/// For every placement of `mask` (top-left corner) inside `image`, the mask-weighted sum over
+/// channels of (I - masked mean of I)^2: the image energy that normalised cross-correlation
+/// divides by. Computed in double precision because it is a difference of large sums.
+cv::Mat maskedEnergy(const cv::Mat& image, const cv::Mat& mask, cv::Size placements) {
+  cv::Mat kernel = mask > 0;
+  kernel.convertTo(kernel, CV_64F, 1.0 / 255.0);
+  const double n = cv::sum(kernel)[0];
+  cv::Mat energy = cv::Mat::zeros(placements, CV_64F);
+  if (n <= 0) return energy;
+  std::vector<cv::Mat> channels;
+  cv::split(image, channels);
+  const cv::Rect valid(cv::Point(0, 0), placements);
+  for (cv::Mat c : channels) {
+    c.convertTo(c, CV_64F);
+    cv::Mat s1, s2;
+    cv::filter2D(c, s1, CV_64F, kernel, cv::Point(0, 0), 0, cv::BORDER_CONSTANT);
+    cv::filter2D(c.mul(c), s2, CV_64F, kernel, cv::Point(0, 0), 0, cv::BORDER_CONSTANT);
+    energy += s2(valid) - s1(valid).mul(s1(valid)) / n;
+  }
+  return energy;
+}
+
+/// A match needs scene detail: below this fraction of the template's own energy a placement
+/// covers (nearly) uniform surface, where OpenCV's masked TM_CCOEFF_NORMED divides by almost
+/// zero and returns arbitrary values up to 1 (it matched bare table before this guard).
+constexpr double kMinEnergyFraction = 0.05;
+
 /// Keeps, per cell, the best score of any template pose that puts the grasp point there.
 struct Accumulator {
   cv::Mat score, angle, width;
@@ -162,6 +189,8 @@ GraspMaps TemplateMatchPolicy::predict(const RgbdImage& image) {
           cv::Mat response;
           cv::matchTemplate(scene, rt, response, cv::TM_CCOEFF_NORMED, rm);
           cv::patchNaNs(response, 0.0);
+          const double own = cv::sum(maskedEnergy(rt, rm, cv::Size(1, 1)))[0];
+          response.setTo(0.0, maskedEnergy(scene, rm, response.size()) < kMinEnergyFraction * own);
           cv::max(response, 0.0, response);
           cv::min(response, 1.0, response);
           // The grasp offset turns with the template (counter-clockwise as seen, v down).

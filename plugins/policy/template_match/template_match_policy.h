@@ -39,7 +39,8 @@ Template makeTemplate(const RgbdImage& image, const DemonstratedGrasp& demo, con
 
 /// The matching baseline as a Policy. adapt() cuts one template per support image and branch;
 /// predict() matches every template at every rotation (normalised cross-correlation with the
-/// object mask, OpenCV TM_CCORR_NORMED on mean-removed channels) and writes, for each branch,
+/// object mask, OpenCV TM_CCOEFF_NORMED;
+/// placements over nearly uniform surface score 0) and writes, for each branch,
 /// QualityAngleWidth maps (at the working scale) in which each cell holds the best match score of a template pose
 /// that puts the demonstrated grasp point there, with that pose's rotated grasp angle and
 /// the demonstrated width. Decode with quality_peaks.

@@ -75,10 +75,9 @@ Best argmax(const GraspMaps& maps, int b) {
   return r;
 }
 
-// DISABLED: fails as of 2026-12-15 (o1 found at (86.5, 36.5) instead of (335, 110), angle
-// 67.5 instead of 90 degrees): the baseline does not yet localise a target that is both moved
-// and turned by 90 degrees. Known bug, recorded in docs/baselines.md; enable once fixed.
-TEST(TemplateMatch, DISABLED_FollowsTheTargetsThroughAShiftAndATurn) {
+// Also guards against matching bare table: before the low-energy guard, OpenCV's masked
+// TM_CCOEFF_NORMED scored flat table patches up to 1 and o1 was "found" at (86.5, 36.5).
+TEST(TemplateMatch, FollowsTheTargetsThroughAShiftAndATurn) {
   // Support: o1 (red L) and o2 (blue bar), demonstrated grasps on the L's arm and the bar's end.
   RgbdImage support = table();
   const cv::Point2d l0(150, 160), bar0(320, 300);
