@@ -21,7 +21,7 @@ policy:
     adaptive_nu: 0.0
 training:
   dataset: ../../build-igml/datasets/default
-  steps: 4000
+  steps: 36000
   support_shots: 1
   query_per_task: 4
   tasks_per_step: 1
@@ -34,6 +34,6 @@ training:
   grad_clip: 10.0
   validation_tasks: 6
   validation_shots: 5
-  validate_every: 500
-  checkpoint_every: 100
+  validate_every: 3000
+  checkpoint_every: 500
   log_every: 10

@@ -167,3 +167,23 @@ TEST(LossCurve, PngIsAPlotWithDrawnCurves) {
     }
   EXPECT_GT(coloured, 100);
 }
+
+TEST(LossCurve, DrawsAZeroSuccessRateOnItsOwnAxis) {
+  // A validation success of 0 has no logarithm: on the loss axis it would vanish. It must be
+  // drawn at the bottom of the plot, on the linear rate axis.
+  LossCurve curve({"meta_loss", "validation_success"});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 1; i <= 50; ++i) curve.add(i, {1.0 / i, i % 10 == 0 ? 0.0 : nan});
+  const fs::path file = scratch("rate.png");
+  curve.writePng(file, "test");
+  const cv::Mat img = cv::imread(file.string());
+  ASSERT_FALSE(img.empty());
+  // Second palette colour (255, 127, 14 RGB) inside the plot (x 80..670), near its bottom edge (y 460).
+  int near_bottom = 0;
+  for (int v = 440; v <= 462; ++v)
+    for (int u = 81; u < 670; ++u) {
+      const auto p = img.at<cv::Vec3b>(v, u);
+      near_bottom += (std::abs(p[0] - 14) < 40 && std::abs(p[1] - 127) < 40 && std::abs(p[2] - 255) < 40);
+    }
+  EXPECT_GT(near_bottom, 20);
+}

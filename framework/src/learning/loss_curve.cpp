@@ -97,9 +97,14 @@ LossCurve LossCurve::readCsv(const std::filesystem::path& path) {
 }
 
 void LossCurve::writePng(const std::filesystem::path& path, const std::string& title, bool log_y) const {
-  const int width = 900, height = 520, left = 80, right = 200, top = 40, bottom = 60;
+  const int width = 900, height = 520, left = 80, right = 230, top = 40, bottom = 60;
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   const cv::Rect plot(left, top, width - left - right, height - top - bottom);
+  // Columns named "...success..." are rates in [0, 1]: they get their own linear axis on the
+  // right (on the loss's log axis a 0 % validation would vanish, and 5 % would sit among losses).
+  auto isRate = [&](std::size_t c) { return columns_[c].find("success") != std::string::npos; };
+  bool any_rate = false;
+  for (std::size_t c = 0; c < columns_.size(); ++c) any_rate = any_rate || isRate(c);
   auto transform = [&](double v) { return log_y ? std::log10(v) : v; };
   double x0 = 0, x1 = 1, y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
   if (!steps_.empty()) {
@@ -107,19 +112,24 @@ void LossCurve::writePng(const std::filesystem::path& path, const std::string& t
     x1 = std::max(steps_.back(), x0 + 1);
   }
   for (const auto& row : values_)
-    for (double v : row)
-      if (std::isfinite(v) && (!log_y || v > 0)) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      const double v = row[c];
+      if (!isRate(c) && std::isfinite(v) && (!log_y || v > 0)) {
         y0 = std::min(y0, transform(v));
         y1 = std::max(y1, transform(v));
       }
+    }
   if (!std::isfinite(y0)) { y0 = 0; y1 = 1; }
   if (y1 - y0 < 1e-9) { y0 -= 0.5; y1 += 0.5; }
   const double pad = 0.05 * (y1 - y0);
   y0 -= pad;
   y1 += pad;
+  auto xOf = [&](double step) { return int(plot.x + (step - x0) / (x1 - x0) * plot.width); };
   auto px = [&](double step, double v) {
-    return cv::Point(int(plot.x + (step - x0) / (x1 - x0) * plot.width),
-                     int(plot.y + plot.height - (transform(v) - y0) / (y1 - y0) * plot.height));
+    return cv::Point(xOf(step), int(plot.y + plot.height - (transform(v) - y0) / (y1 - y0) * plot.height));
+  };
+  auto pxRate = [&](double step, double v) {
+    return cv::Point(xOf(step), int(plot.y + plot.height - std::clamp(v, 0.0, 1.0) * plot.height));
   };
   const cv::Scalar black(0, 0, 0), grey(220, 220, 220);
   // Axes with 5 ticks each; y tick labels show the value, not its logarithm.
@@ -129,6 +139,9 @@ void LossCurve::writePng(const std::filesystem::path& path, const std::string& t
     cv::line(img, {plot.x, yy}, {plot.x + plot.width, yy}, grey, 1);
     cv::putText(img, formatNumber(log_y ? std::pow(10.0, fy) : fy), {4, yy + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
                 cv::LINE_AA);
+    if (any_rate)
+      cv::putText(img, std::to_string(20 * i) + "%", {plot.x + plot.width + 6, yy + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                  black, 1, cv::LINE_AA);
     const double fx = x0 + (x1 - x0) * i / 5.0;
     const int xx = int(plot.x + double(i) / 5.0 * plot.width);
     cv::line(img, {xx, plot.y + plot.height}, {xx, plot.y + plot.height + 5}, black, 1);
@@ -137,24 +150,31 @@ void LossCurve::writePng(const std::filesystem::path& path, const std::string& t
   }
   cv::rectangle(img, plot, black, 1);
   cv::putText(img, title, {left, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
-  cv::putText(img, std::string("step") + (log_y ? "   (log scale)" : ""), {plot.x + plot.width / 2 - 30, height - 15},
-              cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
+  cv::putText(img, log_y ? "loss (log scale)" : "loss", {4, top - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
+              cv::LINE_AA);
+  if (any_rate)
+    cv::putText(img, "success", {plot.x + plot.width + 6, top - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
+                cv::LINE_AA);
+  cv::putText(img, "step", {plot.x + plot.width / 2 - 15, height - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1,
+              cv::LINE_AA);
   static const cv::Scalar palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
                                        {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127}};
   for (std::size_t c = 0; c < columns_.size(); ++c) {
     const cv::Scalar colour = palette[c % 8];  // R-G-B order, as writePngAtomically expects
+    const bool rate = isRate(c);
     std::optional<cv::Point> prev;
     for (std::size_t r = 0; r < steps_.size(); ++r) {
       const double v = values_[r][c];
-      if (!std::isfinite(v) || (log_y && v <= 0)) continue;  // unmeasured rows leave a gap-free line
-      const cv::Point p = px(steps_[r], v);
-      if (prev) cv::line(img, *prev, p, colour, 1, cv::LINE_AA);
-      else cv::circle(img, p, 2, colour, -1);
+      if (!std::isfinite(v) || (!rate && log_y && v <= 0)) continue;  // unmeasured rows leave a gap-free line
+      const cv::Point p = rate ? pxRate(steps_[r], v) : px(steps_[r], v);
+      if (prev) cv::line(img, *prev, p, colour, rate ? 2 : 1, cv::LINE_AA);
+      if (!prev || rate) cv::circle(img, p, rate ? 3 : 2, colour, -1);  // rates are sparse: mark each
       prev = p;
     }
     const int ly = top + 20 + int(c) * 22;
-    cv::line(img, {width - right + 15, ly}, {width - right + 40, ly}, colour, 2);
-    cv::putText(img, columns_[c], {width - right + 45, ly + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
+    cv::line(img, {width - right + 55, ly}, {width - right + 80, ly}, colour, 2);
+    cv::putText(img, columns_[c] + (rate ? " (right)" : ""), {width - right + 85, ly + 4}, cv::FONT_HERSHEY_SIMPLEX,
+                0.45, black, 1, cv::LINE_AA);
   }
   writePngAtomically(path, img);
 }

@@ -25,7 +25,8 @@ class LossCurve {
   /// Reads a file written by writeCsv; throws InputError naming the file and line otherwise.
   static LossCurve readCsv(const std::filesystem::path& path);
   /// One panel per column group: a line plot of every column against step, with axes,
-  /// tick labels and a legend; `log_y` plots log10 of positive values.
+  /// tick labels and a legend; `log_y` plots log10 of positive values. Columns whose name holds
+  /// "success" are rates in [0, 1], drawn on a linear percentage axis on the right.
   void writePng(const std::filesystem::path& path, const std::string& title, bool log_y = true) const;
 
  private:
