@@ -1,10 +1,9 @@
 # Pick and place 2 (paper §IV-C, second scenario): objects picked in a predefined order and put
 # into a box, threshold 0.8, 10 runs. Paper (real UR5): precision 93.4 %, recall 87.1 % (reported
 # for both scenarios together).
-# APPROXIMATION: neither the experiment_scenes scene nor the pick executor has a notion of an
-# order of several different targets in one scene (one (o1, o2) task per episode, each episode a
-# fresh scene). Here the order is the order of `families`: episode i asks for the single object of
-# families[i % 5] and its box, in that order, each in its own cluttered scene.
+# Every episode is one cluttered scene holding one object of each of `families` and a box;
+# the executor asks for them in that order, adapting the policy to each target's own five
+# demonstrations in turn; lifting an object out of its turn is a false pick.
 #   build/bin/fewgrasp run examples/pipelines/pick_place_2.yaml
 # Precision and recall: out/pick_place_2/precision_recall.csv; details in results.csv, report.md.
 # Relative paths are resolved against this file's folder.
@@ -17,9 +16,9 @@ scene:
   params:
     scenario: pick_place
     episodes: 10
-    families: [mug, light_bulb, ball, peg, fruit]   # the predefined order, cycled twice
-    copies: 1
-    distractors: 8
+    ordered: true
+    families: [mug, light_bulb, ball, peg, fruit]   # the predefined order
+    distractors: 4
     support: 5
 policy:
   plugin: igml_p
@@ -39,6 +38,6 @@ executor:
     threshold: 0.8
     targets: instance           # only the object whose turn it is
     place: container
-    max_attempts: 4
+    max_attempts: 4             # per target
     max_failures: 3
     frames: 4

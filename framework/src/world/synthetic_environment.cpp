@@ -10,9 +10,24 @@ SyntheticEnvironment::SyntheticEnvironment(std::string id, std::shared_ptr<const
                                            std::vector<RenderedExample> support, Scene scene,
                                            std::array<std::string, 2> target_ids, std::array<int, 2> target_points,
                                            NoiseOptions noise, std::uint64_t noise_seed)
-    : id_(std::move(id)), renderer_(std::move(renderer)), support_(std::move(support)), scene_(std::move(scene)),
-      target_ids_(std::move(target_ids)), target_points_(target_points), noise_(noise), noise_rng_(noise_seed) {
+    : SyntheticEnvironment(std::move(id), std::move(renderer),
+                           std::vector<SceneTask>{SceneTask{std::move(support), std::move(target_ids), target_points}},
+                           std::move(scene), noise, noise_seed) {}
+
+SyntheticEnvironment::SyntheticEnvironment(std::string id, std::shared_ptr<const Renderer> renderer,
+                                           std::vector<SceneTask> tasks, Scene scene, NoiseOptions noise,
+                                           std::uint64_t noise_seed)
+    : id_(std::move(id)), renderer_(std::move(renderer)), tasks_(std::move(tasks)), scene_(std::move(scene)),
+      noise_(noise), noise_rng_(noise_seed) {
   if (!renderer_) throw UsageError("SyntheticEnvironment: null renderer");
+  if (tasks_.empty()) throw UsageError("SyntheticEnvironment " + id_ + ": no task");
+}
+
+void SyntheticEnvironment::selectInSequence(int i) {
+  if (i < 0 || i >= int(tasks_.size()))
+    throw UsageError("environment " + id_ + ": target " + std::to_string(i) + " of a sequence of " +
+                     std::to_string(tasks_.size()));
+  current_ = std::size_t(i);
 }
 
 RgbdImage SyntheticEnvironment::observe() {
@@ -22,9 +37,10 @@ RgbdImage SyntheticEnvironment::observe() {
 SupportSet SyntheticEnvironment::support(int shots) {
   SupportSet s;
   s.task_id = id_;
-  const int n = std::min<int>(std::max(shots, 0), int(support_.size()));
+  const auto& examples = task().support;
+  const int n = std::min<int>(std::max(shots, 0), int(examples.size()));
   for (int i = 0; i < n; ++i) {
-    const RenderedExample& ex = support_[std::size_t(i)];
+    const RenderedExample& ex = examples[std::size_t(i)];
     SupportExample se;
     se.image = ex.render.image;
     se.targets.resize(2);
@@ -43,12 +59,12 @@ SupportSet SyntheticEnvironment::support(int shots) {
 
 int SyntheticEnvironment::targetIndex(int branch) const {
   if (branch < 0 || branch > 1) throw UsageError("targetIndex: branch " + std::to_string(branch) + "; expected 0 or 1");
-  return scene_.find(target_ids_[std::size_t(branch)]);
+  return scene_.find(task().target_ids[std::size_t(branch)]);
 }
 
 std::vector<ObjectTruth> SyntheticEnvironment::objectTruth() const {
   const RenderResult r = renderer_->render(scene_);
-  return labelScene(scene_, r, renderer_->camera(), target_ids_, target_points_);
+  return labelScene(scene_, r, renderer_->camera(), task().target_ids, task().target_points);
 }
 
 std::vector<TargetTruth> SyntheticEnvironment::truth() const {
@@ -59,8 +75,8 @@ std::vector<TargetTruth> SyntheticEnvironment::truth() const {
     if (idx < 0) continue;
     TargetTruth t;
     t.branch = b;
-    t.object_id = target_ids_[std::size_t(b)];
-    for (const auto& g : pointGrasps(scene_, std::size_t(idx), target_points_[std::size_t(b)], renderer_->camera()))
+    t.object_id = task().target_ids[std::size_t(b)];
+    for (const auto& g : pointGrasps(scene_, std::size_t(idx), task().target_points[std::size_t(b)], renderer_->camera()))
       t.grasps.push_back(g.grasp);
     t.mask = r.instances == idx + 1;
     out.push_back(std::move(t));

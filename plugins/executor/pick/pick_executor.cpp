@@ -5,6 +5,7 @@
 #include <map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include "fewgrasp/core/atomic_file.h"
@@ -34,7 +35,7 @@ plugin::ParamSchema PickExecutor::schema() {
       .oneOf({"container", "bin"});
   s.integer("container_branch", 1, "policy branch that finds the container (o2)").range(0, 15);
   s.numbers("bin_xy", std::vector<double>{0.45, -0.40}, "robot-frame x, y of the bin beside the table (m)");
-  s.integer("max_attempts", 10, "grasps tried per episode at most (executed or refused by the planner)").range(1, 1000);
+  s.integer("max_attempts", 10, "grasps tried per target of the episode's sequence at most (executed or refused by the planner)").range(1, 1000);
   s.integer("max_failures", 3, "consecutive failed grasps after which the episode stops").range(1, 1000);
   s.number("exclusion_px", 24.0, "after a failed grasp, skip candidates this close to it while the scene is unchanged")
       .atLeast(0.0);
@@ -64,8 +65,28 @@ PickExecutor::PickExecutor(const plugin::Params& p)
   command_.opening_margin_m = p.get<double>("opening_margin_m");
 }
 
-EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
-  world::SyntheticEnvironment& w = syntheticWorld(ctx.environment, "pick");
+/// What one episode did, summed over the targets of its sequence.
+struct PickExecutor::EpisodeTally {
+  int tries = 0, attempts = 0, true_picks = 0, false_picks = 0, repicks = 0, plan_failures = 0, frames = 0;
+  int targets = 0, settled = 0;
+  std::map<std::string, int> outcomes;
+  std::vector<std::string> stops, frame_paths;
+  std::string last_failure;
+
+  /// Writes a PNG frame of an attempt while the episode's frame budget lasts.
+  void frame(ExecutionContext& ctx, const RgbdImage& view, const DecodedGrasp& g, const cv::Scalar& colour,
+             const std::string& what, int budget) {
+    if (frames >= budget) return;
+    cv::Mat pic = view.rgb.clone();
+    drawGrasp(pic, g.pixel, colour, fmt::format("{:.2f}", g.pixel.score));
+    drawCaption(pic, fmt::format("episode {} attempt {}: {}", ctx.episode_index, tries, what));
+    frame_paths.push_back(ctx.report.addFigure(fmt::format("pick_e{:03d}_{:02d}", ctx.episode_index, frames++), pic).string());
+  }
+};
+
+void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& w, SimulatedArm& arm, int turn,
+                            EpisodeTally& tally) const {
+  w.selectInSequence(turn);
   if (!adapt_) ctx.policy.reset();
   else if (ctx.policy.info().needs_support) ctx.policy.adapt(w.support(shots_));
 
@@ -82,30 +103,17 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
     }
     return false;
   };
-  int targets = 0;
+  int targets = 0, settled = 0, true_picks = 0, tries = 0, in_row = 0;
   for (const auto& o : w.scene().objects) targets += isTarget(*o.model) ? 1 : 0;
-
-  SimulatedArm arm(gripper_);
   std::vector<Eigen::Vector2d> failed_px;
-  std::map<std::string, int> outcomes;
-  // Copies of a kind of target share one object id, so picks are counted per lift, not per
-  // id: a true pick lifts a target from the table, a repick lifts anything back out of the
-  // container, and `settled` counts the targets now where they belong.
-  int tries = 0, attempts = 0, true_picks = 0, false_picks = 0, repicks = 0, plan_failures = 0, in_row = 0, frames = 0;
-  int settled = 0;
-  std::string stop = "attempt limit reached", last_failure;
+  std::string stop = "attempt limit reached";
   auto insideContainer = [&](int object) {
     if (place_ != PlaceMode::Container || object < 0) return false;
     const int ci = w.scene().find(container_id);
     return ci >= 0 && ci != object && containment(w.scene(), std::size_t(ci), std::size_t(object)) == Containment::Inside;
   };
-  std::vector<std::string> frame_paths;
   auto frame = [&](const RgbdImage& view, const DecodedGrasp& g, const cv::Scalar& colour, const std::string& what) {
-    if (frames >= frames_) return;
-    cv::Mat pic = view.rgb.clone();
-    drawGrasp(pic, g.pixel, colour, fmt::format("{:.2f}", g.pixel.score));
-    drawCaption(pic, fmt::format("episode {} attempt {}: {}", ctx.episode_index, tries, what));
-    frame_paths.push_back(ctx.report.addFigure(fmt::format("pick_e{:03d}_{:02d}", ctx.episode_index, frames++), pic).string());
+    tally.frame(ctx, view, g, colour, what, frames_);
   };
 
   while (tries < max_attempts_) {
@@ -114,16 +122,17 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
     const DecodedGrasp* g = bestGrasp(per.grasps, branch_, threshold_, failed_px, exclusion_px_);
     if (!g) { stop = fmt::format("no grasp at or above the threshold {:.2f}", threshold_); break; }
     ++tries;
+    ++tally.tries;
     const Eigen::Vector2d g_px(g->pixel.x, g->pixel.y);
     const auto cmd = graspCommand(*g, per.view, gripper_, command_);
-    if (!cmd) { failed_px.push_back(g_px); ++outcomes["no_depth"]; continue; }
+    if (!cmd) { failed_px.push_back(g_px); ++tally.outcomes["no_depth"]; continue; }
 
     // Where the object will go: the container's inside seen in this view, or the bin.
     Eigen::Vector2d place_xy = bin_xy_;
     double place_yaw = cmd->yaw_rad;
     if (place_ == PlaceMode::Container) {
       const DecodedGrasp* c = bestGrasp(per.grasps, container_branch_, threshold_);
-      if (!c) { stop = "no container grasp at or above the threshold"; --tries; break; }
+      if (!c) { stop = "no container grasp at or above the threshold"; --tries; --tally.tries; break; }
       std::optional<ContainerInterior> inside;
       if (c->second_point_px) {
         const float d = per.view.depthAt(c->second_point_px->x(), c->second_point_px->y());
@@ -136,7 +145,7 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
       } else {
         inside = locateContainerInterior(per.view, c->pixel);
       }
-      if (!inside) { stop = "the container branch's grasp shows no container interior"; --tries; break; }
+      if (!inside) { stop = "the container branch's grasp shows no container interior"; --tries; --tally.tries; break; }
       place_xy = inside->centre.head<2>();
       // Close along the box's across direction, so an object held across its length lies
       // along the box; of the two equivalent yaws take the one nearer the grasp's.
@@ -145,29 +154,29 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
     }
 
     if (const auto plan = planPick(ctx.planner, *cmd, per.view, Eigen::Vector3d(place_xy.x(), place_xy.y(), 0.15),
-                                   ctx.seed * 1000 + std::uint64_t(tries));
+                                   ctx.seed * 1000 + std::uint64_t(tally.tries));
         plan && !plan->ok()) {
-      ++plan_failures;
+      ++tally.plan_failures;
       failed_px.push_back(g_px);
       const std::string why = fmt::format("plan failed ({}{}): {}", planning::toString(plan->status),
                                           plan->failed_leg.empty() ? "" : ", leg " + plan->failed_leg, plan->reason);
-      ++outcomes["plan_" + planning::toString(plan->status)];
+      ++tally.outcomes["plan_" + planning::toString(plan->status)];
       frame(per.view, *g, kColourFailure, why);
-      last_failure = why;
+      tally.last_failure = why;
       if (++in_row >= max_failures_) { stop = fmt::format("{} failed attempts in a row", in_row); break; }
       continue;
     }
 
-    ++attempts;
+    ++tally.attempts;
     // Whether the object about to be lifted already lies in the container (the outcome model
     // is deterministic, so evaluating first names the object the arm will lift).
     const bool from_container = insideContainer(evaluateGrasp(w.scene(), gripper_, *cmd).object);
     const GraspOutcome out = arm.grasp(w.scene(), *cmd);
-    ++outcomes[toString(out.status)];
+    ++tally.outcomes[toString(out.status)];
     if (!out.held()) {
       failed_px.push_back(g_px);
       frame(per.view, *g, kColourFailure, toString(out.status) + ": " + out.reason);
-      last_failure = toString(out.status) + ": " + out.reason;
+      tally.last_failure = toString(out.status) + ": " + out.reason;
       if (++in_row >= max_failures_) { stop = fmt::format("{} failed grasps in a row", in_row); break; }
       continue;
     }
@@ -176,12 +185,12 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
     const auto model = arm.held().model;
     const bool correct = isTarget(*model);
     if (from_container) {
-      ++repicks;
+      ++tally.repicks;
       if (correct) --settled;
     } else if (correct) {
       ++true_picks;
     } else {
-      ++false_picks;
+      ++tally.false_picks;
     }
     const PlaceResult placed = arm.place(w.scene(), place_xy, place_yaw);
     bool placed_ok = true;
@@ -202,17 +211,36 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
     frame(per.view, *g, correct && !from_container ? kColourSuccess : kColourTarget,
           fmt::format("{} {} ({}), {}", from_container ? "REPICKED from the container" : correct ? "picked" : "WRONG object",
                       model->id, out.part, where));
-    last_failure.clear();
+    tally.last_failure.clear();
   }
+  // A target dropped beside the container stays on the table and may be picked again:
+  // recall counts at most every target once.
+  tally.targets += targets;
+  tally.settled += settled;
+  tally.true_picks += std::min(true_picks, targets);
+  tally.stops.push_back(w.sequenceLength() > 1 ? fmt::format("target {} ({}): {}", turn + 1, o1_id, stop) : stop);
+}
+
+EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
+  world::SyntheticEnvironment& w = syntheticWorld(ctx.environment, "pick");
+  SimulatedArm arm(gripper_);
+  // An episode may ask for several targets in a predefined order (pick and place 2): the
+  // policy adapts to each in turn, and lifting a target out of its turn is a false pick.
+  EpisodeTally tally;
+  for (int turn = 0; turn < w.sequenceLength(); ++turn) pickTurn(ctx, w, arm, turn, tally);
+  const int attempts = tally.attempts, false_picks = tally.false_picks;
+  const int repicks = tally.repicks, plan_failures = tally.plan_failures, targets = tally.targets;
+  const int settled = tally.settled, picked_targets = tally.true_picks;
+  const std::string stop = fmt::format("{}", fmt::join(tally.stops, "; "));
+  const std::string& last_failure = tally.last_failure;
+  std::vector<std::string>& frame_paths = tally.frame_paths;
+  const std::map<std::string, int>& outcomes = tally.outcomes;
   if (frames_ > 0) {
     cv::Mat end = w.observe().rgb.clone();
     drawCaption(end, fmt::format("episode {} end: {}", ctx.episode_index, stop));
     frame_paths.push_back(ctx.report.addFigure(fmt::format("pick_e{:03d}_end", ctx.episode_index), end).string());
   }
 
-  // A target dropped beside the container stays on the table and may be picked again:
-  // recall counts at most every target once.
-  const int picked_targets = std::min(true_picks, targets);
   total_true_ += picked_targets;
   total_false_ += false_picks;
   total_targets_ += targets;

@@ -4,7 +4,9 @@
 
 #include "fewgrasp/execution/grasp_command.h"
 #include "fewgrasp/execution/gripper.h"
+#include "fewgrasp/execution/simulated_arm.h"
 #include "fewgrasp/executor/executor.h"
+#include "fewgrasp/world/synthetic_environment.h"
 
 namespace fewgrasp::pick {
 
@@ -26,7 +28,9 @@ enum class TargetRule {
 /// outcome model, place what was lifted and look again, until every target is placed, no
 /// grasp reaches the threshold, grasps fail `max_failures` times in a row or the attempts run
 /// out. Counts precision and recall per lift: identical copies of a target share one object
-/// id and each counts; lifting something back out of the container is a repick.
+/// id and each counts; lifting something back out of the container is a repick. When the
+/// episode holds a sequence of targets (Environment::sequenceLength() > 1), it does all of this
+/// for each target in turn, adapting anew, and a target lifted out of its turn is a false pick.
 class PickExecutor : public Executor {
  public:
   explicit PickExecutor(const plugin::Params& params);
@@ -34,6 +38,11 @@ class PickExecutor : public Executor {
   EpisodeResult run(ExecutionContext& context) override;
 
  private:
+  struct EpisodeTally;
+  /// Adapts to target `turn` of the episode's sequence and picks until it is placed or given up.
+  void pickTurn(ExecutionContext& context, world::SyntheticEnvironment& world, execution::SimulatedArm& arm, int turn,
+                EpisodeTally& tally) const;
+
   int shots_, branch_, container_branch_, max_attempts_, max_failures_, frames_;
   bool adapt_;
   double threshold_, exclusion_px_;

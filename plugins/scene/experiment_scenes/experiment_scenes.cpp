@@ -52,6 +52,7 @@ struct Setup {
   int distractors = 0;
   std::array<std::string, 2> ids{"", ""};
   std::array<int, 2> id_points{0, 0};
+  std::vector<std::array<std::string, 2>> sequence;  // ordered: the (o1, o2) ids of each task in turn
   bool two_point = false;
   std::string label;
 };
@@ -95,13 +96,17 @@ plugin::ParamSchema ExperimentScenes::schema() {
   s.text("clutter", std::string(""), "arrangement of distractors: N, C or D (empty: the scenario's default)")
       .oneOf({"", "N", "C", "D"});
   s.flag("noise", false, "shadows, depth noise and holes, lighting changes (the paper's noise scenes)");
+  s.flag("ordered", false,
+         "pick_place: every episode holds one target of each of `families` and its box, to be picked in that "
+         "order (pick and place 2), with demonstrations per target; false: one family per episode");
   return s;
 }
 
 ExperimentScenes::ExperimentScenes(const plugin::Params& p)
     : scenario_name_(p.get<std::string>("scenario")), episodes_(p.get<int>("episodes")),
       objects_(p.get<int>("objects")), support_(p.get<int>("support")), copies_(p.get<int>("copies")), distractors_(p.get<int>("distractors")),
-      world_seed_(std::uint64_t(p.get<std::int64_t>("seed"))), noise_(p.get<bool>("noise")) {
+      world_seed_(std::uint64_t(p.get<std::int64_t>("seed"))), noise_(p.get<bool>("noise")),
+      ordered_(p.get<bool>("ordered")) {
   const std::string& s = scenario_name_;
   scenario_ = s == "pick_place" ? Scenario::PickPlace
               : s == "single"   ? Scenario::Single
@@ -111,6 +116,8 @@ ExperimentScenes::ExperimentScenes(const plugin::Params& p)
   families_ = p.get<std::vector<std::string>>("families");
   if (families_.empty()) families_ = defaultFamilies(scenario_);
   for (const auto& f : families_) world::family(f);  // InputError naming the known families
+  if (ordered_ && scenario_ != Scenario::PickPlace)
+    throw InputError("experiment_scenes: ordered = true needs scenario pick_place, not '" + s + "'");
   if (distractors_ < 0)
     distractors_ = scenario_ == Scenario::PickPlace ? 6
                    : scenario_ == Scenario::Single  ? 0
@@ -148,6 +155,23 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
   };
   switch (scenario_) {
     case Scenario::PickPlace: {
+      if (ordered_) {
+        // One target per family, all in one scene with one box; the tasks name them in order.
+        const ModelPtr box = build("box", "box_o2", objects);
+        std::vector<std::string> exclude = {"box", "hole_block"};
+        for (std::size_t k = 0; k < families_.size(); ++k) {
+          const ModelPtr t = build(families_[k], fmt::format("{}_{}", k + 1, families_[k]), objects);
+          s.targets.push_back(t);
+          s.sequence.push_back({t->id, box->id});
+          exclude.push_back(families_[k]);
+        }
+        s.targets.push_back(box);
+        s.points.assign(s.targets.size(), 0);
+        pool(std::max(12, 2 * distractors_), exclude);
+        s.ids = s.sequence.front();
+        s.label = "ordered";
+        break;
+      }
       const ModelPtr target = build(kind, kind + "_target", objects);
       const ModelPtr box = build("box", "box_o2", objects);
       s.targets = {target, box};
@@ -221,10 +245,12 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
                                  s.targets.size(), scenario_name_));
   };
 
-  std::vector<world::RenderedExample> support;
-  if (!s.targets.empty())
+  // Demonstrations of one task: support_ arrangements of the targets, labelled for `ids`.
+  auto renderSupport = [&](const std::array<std::string, 2>& ids, std::uint64_t stream) {
+    std::vector<world::RenderedExample> support;
+    if (s.targets.empty()) return support;
     for (int k = 0; k < support_; ++k) {
-      Rng r = rng.fork(100 + std::uint64_t(k));
+      Rng r = rng.fork(stream + std::uint64_t(k));
       world::RenderedExample ex;
       ex.id = fmt::format("s{:02d}", k);
       ex.role = world::ExampleRole::Support;
@@ -233,15 +259,24 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
       ex.scene = arrangeOnce(r);
       Rng nr = r.fork(7);
       ex.render = noise_ ? renderer_->render(ex.scene, noise, nr) : renderer_->render(ex.scene);
-      ex.objects = world::labelScene(ex.scene, ex.render, renderer_->camera(), s.ids, s.id_points);
+      ex.objects = world::labelScene(ex.scene, ex.render, renderer_->camera(), ids, s.id_points);
       if (s.two_point) addSecondPoint(ex);
       support.push_back(std::move(ex));
     }
+    return support;
+  };
+  std::vector<world::SceneTask> tasks;
+  if (s.sequence.empty()) {
+    tasks.push_back({renderSupport(s.ids, 100), s.ids, s.id_points});
+  } else {
+    for (std::size_t t = 0; t < s.sequence.size(); ++t)
+      tasks.push_back({renderSupport(s.sequence[t], 100 + 100 * t), s.sequence[t], s.id_points});
+  }
   Rng scene_rng = rng.fork(2);
   world::Scene scene = arrangeOnce(scene_rng);
   const std::string id = fmt::format("{}/{:03d}_{}", scenario_name_, index, s.label);
-  return std::make_unique<world::SyntheticEnvironment>(id, renderer_, std::move(support), std::move(scene), s.ids,
-                                                       s.id_points, noise, rng.fork(3).next());
+  return std::make_unique<world::SyntheticEnvironment>(id, renderer_, std::move(tasks), std::move(scene), noise,
+                                                       rng.fork(3).next());
 }
 
 }  // namespace fewgrasp::experiment_scenes

@@ -13,7 +13,8 @@ namespace fewgrasp::experiment_scenes {
 
 /// Which experiment the scenes are for.
 enum class Scenario {
-  PickPlace,  ///< a kind of target (several copies) and its box (o2) among distractors
+  PickPlace,  ///< a kind of target (several copies) and its box (o2) among distractors; with
+              ///< `ordered`, one target of every family, to be picked in the families' order
   Single,     ///< one object alone at a random pose (indiscriminate grasping, Table III)
   Clutter,    ///< many objects in dense clutter, nothing demonstrated (clearing the table)
   Upright,    ///< a bottle or mug (p1 grasp, p2 head) among a few distractors
@@ -38,7 +39,7 @@ class ExperimentScenes : public SceneSource {
   std::uint64_t world_seed_;
   std::vector<std::string> families_;
   world::Clutter clutter_;
-  bool noise_;
+  bool noise_, ordered_;
   world::ArrangementOptions arrangement_;
   std::shared_ptr<const world::Renderer> renderer_;
 };

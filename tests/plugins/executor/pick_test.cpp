@@ -196,3 +196,56 @@ TEST(PickExecutor, BadParametersAreInputErrors) {
   EXPECT_THROW(pick::PickExecutor(params({{"bin_xy", std::vector<double>{0.4}}})), InputError);
   EXPECT_THROW(pick::PickExecutor(params({{"container_branch", std::int64_t(0)}})), InputError);
 }
+
+namespace {
+
+// Two targets picked in a predefined order (pick and place 2): "first", then "second", both into "bin".
+struct SequenceRun {
+  EpisodeResult result;
+  int adaptations = 0;
+};
+SequenceRun runSequence(const std::vector<DecodedGrasp>& grasps, const std::string& name) {
+  world::Scene s;
+  s.add(block("first", 0.04, 0.025, 0.02), {0.40, 0.08, 0.0, 0.0});
+  s.add(block("second", 0.04, 0.025, 0.02), {0.36, 0.16, 0.0, 0.0});
+  s.add(box("bin"), {0.50, -0.08, 0.0, 0.0});
+  auto renderer = std::make_shared<const world::Renderer>(world::defaultCamera());
+  std::vector<world::SceneTask> tasks = {{{}, {"first", "bin"}, {0, 0}}, {{}, {"second", "bin"}, {0, 0}}};
+  world::SyntheticEnvironment env("test/sequence", renderer, std::move(tasks), std::move(s), world::NoiseOptions{}, 1);
+  NullPolicy policy;
+  policy.needs_support = true;
+  PresetDecoder decoder;
+  decoder.grasps = grasps;
+  Report report(reportDir(name));
+  pick::PickExecutor ex(params({}));
+  ExecutionContext ctx{env, policy, decoder, nullptr, report, 7, 0};
+  SequenceRun r;
+  r.result = ex.run(ctx);
+  r.adaptations = policy.adapted;
+  return r;
+}
+
+DecodedGrasp onFirst(double score) { return decoded(0, 0.40, 0.08, 0.02, kAcrossX, 0.03, score); }
+DecodedGrasp onSecond(double score) { return decoded(0, 0.36, 0.16, 0.02, kAcrossX, 0.03, score); }
+
+}  // namespace
+
+TEST(PickExecutor, ASequenceAdaptsToEachTargetInTurnAndPicksThemInOrder) {
+  const SequenceRun r = runSequence({onFirst(0.95), onSecond(0.9), boxGrasp()}, "sequence");
+  EXPECT_EQ(r.adaptations, 2);  // once per target of the sequence
+  EXPECT_EQ(metric(r.result, "targets"), 2);
+  EXPECT_EQ(metric(r.result, "true_picks"), 2) << r.result.message;
+  EXPECT_EQ(metric(r.result, "false_picks"), 0) << r.result.message;
+  EXPECT_EQ(metric(r.result, "placed"), 2) << r.result.message;
+  EXPECT_TRUE(r.result.success) << r.result.message;
+  EXPECT_NE(r.result.message.find("target 1 (first): every target placed"), std::string::npos) << r.result.message;
+  EXPECT_NE(r.result.message.find("target 2 (second): every target placed"), std::string::npos) << r.result.message;
+}
+
+TEST(PickExecutor, ATargetLiftedOutOfItsTurnIsAFalsePick) {
+  // The most confident grasp is on "second" while "first" is asked for.
+  const SequenceRun r = runSequence({onSecond(0.95), onFirst(0.9), boxGrasp()}, "out_of_turn");
+  EXPECT_EQ(metric(r.result, "false_picks"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "true_picks"), 1) << r.result.message;  // "first", after the wrong lift
+  EXPECT_FALSE(r.result.success) << r.result.message;
+}

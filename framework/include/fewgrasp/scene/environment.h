@@ -29,6 +29,13 @@ class Environment {
   virtual SupportSet support(int shots) = 0;
   /// Ground truth of the targets in the current view (empty if unknown, e.g. real data).
   virtual std::vector<TargetTruth> truth() const = 0;
+
+  /// How many targets the episode asks for one after another, each with its own
+  /// demonstrations (pick and place in a predefined order, paper §IV-C); 1 for one task.
+  virtual int sequenceLength() const { return 1; }
+  /// Makes target `i` of the sequence the current task: support() and truth() then describe
+  /// it. Throws UsageError for i outside [0, sequenceLength()).
+  virtual void selectInSequence(int i);
 };
 
 }  // namespace fewgrasp
