@@ -21,7 +21,7 @@ policy:
     adaptive_nu: 0.0
 training:
   dataset: ../../build-igml/datasets/default
-  steps: 36000
+  steps: 30000
   support_shots: 1
   query_per_task: 4
   tasks_per_step: 1
