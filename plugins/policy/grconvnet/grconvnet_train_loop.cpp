@@ -111,10 +111,11 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       {"dataset_name", data.info().name}, {"seed", std::to_string(request.seed)},
       {"split", o.split}, {"batch_size", std::to_string(o.batch_size)},
       {"learning_rate", fmt(o.learning_rate)}};
-  const auto save = [&](const std::filesystem::path& file) {
+  const auto save = [&](const std::filesystem::path& file, bool with_optimiser) {
     meta["step"] = std::to_string(step);
-    // Adam's moments travel in the same file so that resume continues the optimiser.
-    saveCheckpoint(file, meta, adamState(adam, *this, false));
+    // Adam's moments travel in last.pt so that resume continues the optimiser; final.pt is
+    // what ships, so it holds the weights only (a third of the size).
+    saveCheckpoint(file, meta, with_optimiser ? adamState(adam, *this, false) : learning::NamedTensors{});
     curve.writeCsv(loss_csv);
     if (curve.size() > 1) curve.writePng(loss_png, "GR-ConvNet training", true);
   };
@@ -158,12 +159,12 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
     }
     curve.add(double(step), {l, val});
     progress.update(done + 1, "loss " + fmt(running));
-    if (step % std::size_t(o.checkpoint_every) == 0) save(last);
+    if (step % std::size_t(o.checkpoint_every) == 0) save(last, true);
   }
   progress.finish("loss " + fmt(running));
   net_->eval();
-  save(last);
-  save(final_file);
+  save(last, true);
+  save(final_file, false);
 
   TrainingSummary s;
   s.final_checkpoint = final_file;
