@@ -39,9 +39,9 @@ executor:
   plugin: pick
   params:
     shots: 5
-    # The paper picks at confidence >= 0.8. The compact IGML-P shipped here, trained for 30
-    # minutes on 2 cores, is far less confident (its maxima are about 0.3 to 0.45), so at 0.8
-    # it skips every grasp (measured: recall 0/10). The demo uses 0.3 to show the whole loop;
+    # The paper picks at confidence >= 0.8. The compact IGML-P shipped here (30 000 meta-steps,
+    # 1 h 22 min on 2 cores) is rarely that confident, so at 0.8 it skips nearly every grasp
+    # (measured: pick_place_1.yaml lifts nothing). The demo uses 0.3 to show the whole loop;
     # examples/pipelines/pick_place_1.yaml keeps the paper's 0.8. See docs/RESULTS.md.
     threshold: 0.3
     targets: family             # any copy of the demonstrated kind counts

@@ -150,13 +150,17 @@ void LossCurve::writePng(const std::filesystem::path& path, const std::string& t
   }
   cv::rectangle(img, plot, black, 1);
   cv::putText(img, title, {left, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
-  cv::putText(img, log_y ? "loss (log scale)" : "loss", {4, top - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
-              cv::LINE_AA);
-  if (any_rate)
-    cv::putText(img, "success", {plot.x + plot.width + 6, top - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
-                cv::LINE_AA);
   cv::putText(img, "step", {plot.x + plot.width / 2 - 15, height - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1,
               cv::LINE_AA);
+  // Legend text shrinks to fit the margin (long column names were clipped at the edge).
+  auto legendText = [&](const std::string& text, int y) {
+    const int x = width - right + 85, room = width - x - 4;
+    double scale = 0.45;
+    int baseline = 0;
+    const int w = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width;
+    if (w > room) scale *= double(room) / w;
+    cv::putText(img, text, {x, y}, cv::FONT_HERSHEY_SIMPLEX, scale, black, 1, cv::LINE_AA);
+  };
   static const cv::Scalar palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
                                        {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127}};
   for (std::size_t c = 0; c < columns_.size(); ++c) {
@@ -173,9 +177,12 @@ void LossCurve::writePng(const std::filesystem::path& path, const std::string& t
     }
     const int ly = top + 20 + int(c) * 22;
     cv::line(img, {width - right + 55, ly}, {width - right + 80, ly}, colour, 2);
-    cv::putText(img, columns_[c] + (rate ? " (right)" : ""), {width - right + 85, ly + 4}, cv::FONT_HERSHEY_SIMPLEX,
-                0.45, black, 1, cv::LINE_AA);
+    legendText(columns_[c], ly + 4);
   }
+  // Which axis is which, under the legend entries.
+  const int ly = top + 20 + int(columns_.size()) * 22 + 10;
+  legendText(std::string("left axis: loss") + (log_y ? ", log" : ""), ly);
+  if (any_rate) legendText("right axis: success", ly + 20);
   writePngAtomically(path, img);
 }
 
