@@ -1,7 +1,7 @@
 # Meta-training of the compact IGML-P (learns from positives only during fast adaptation).
-# fewgrasp train examples/training/igml_p_compact.yaml --threads 1
+# fewgrasp train examples/training/igml_p_compact.yaml --threads 1     # 30 000 steps: 1 h 22 min on one core (2026-12-16)
 # Paths are relative to this file. The dataset comes from
-# fewgrasp dataset generate examples/datasets/default.yaml --output build-igml/datasets/default
+# fewgrasp dataset generate examples/datasets/default.yaml --out build-igml/datasets/default
 seed: 1
 output: ../../build-igml/train/igml_p_compact
 policy:

@@ -1,7 +1,7 @@
 # Meta-training of the compact IGML-PN (learns from positives and negatives during fast adaptation).
 # fewgrasp train examples/training/igml_pn_compact.yaml --threads 1
 # Paths are relative to this file. The dataset comes from
-# fewgrasp dataset generate examples/datasets/default.yaml --output build-igml/datasets/default
+# fewgrasp dataset generate examples/datasets/default.yaml --out build-igml/datasets/default
 seed: 1
 output: ../../build-igml/train/igml_pn_compact
 policy:
