@@ -189,7 +189,10 @@ GraspMaps TemplateMatchPolicy::predict(const RgbdImage& image) {
           cv::Mat response;
           cv::matchTemplate(scene, rt, response, cv::TM_CCOEFF_NORMED, rm);
           cv::patchNaNs(response, 0.0);
-          const double own = cv::sum(maskedEnergy(rt, rm, cv::Size(1, 1)))[0];
+          cv::Scalar mean, stddev;
+          cv::meanStdDev(rt, mean, stddev, rm);
+          const double own = double(cv::countNonZero(rm)) *
+                             (stddev[0] * stddev[0] + stddev[1] * stddev[1] + stddev[2] * stddev[2] + stddev[3] * stddev[3]);
           response.setTo(0.0, maskedEnergy(scene, rm, response.size()) < kMinEnergyFraction * own);
           cv::max(response, 0.0, response);
           cv::min(response, 1.0, response);
