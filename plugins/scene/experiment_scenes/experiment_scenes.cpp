@@ -63,9 +63,10 @@ void addSecondPoint(world::RenderedExample& ex) {
     if (o.branch != 0 || o.target_grasps.empty() || !o.target_grasps.front().second_point_px) continue;
     world::ObjectTruth p2 = o;
     p2.branch = 1;
+    const Eigen::Vector2d second = *o.target_grasps.front().second_point_px;  // checked above
     world::ImageGrasp g = o.target_grasps.front();
-    g.grasp.x = g.second_point_px->x();
-    g.grasp.y = g.second_point_px->y();
+    g.grasp.x = second.x();
+    g.grasp.y = second.y();
     g.second_point_px.reset();
     p2.target_grasps = {g};
     ex.objects.push_back(p2);
