@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "fewgrasp/core/draw_text.h"
 #include "fewgrasp/evaluation/primitive_decoding.h"
 
 namespace fewgrasp::evaluation {
@@ -23,18 +24,8 @@ cv::Mat fit(const cv::Mat& rgb) {
   return out;
 }
 
-/// Writes `text` at `origin` at font `scale`, shrunk as far as needed to stay within `max_width`
-/// pixels (long policy names were clipped at the figure's right edge).
-void putFitted(cv::Mat& canvas, const std::string& text, cv::Point origin, int max_width, double scale,
-               const cv::Scalar& colour, int thickness) {
-  int baseline = 0;
-  const int w = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, thickness, &baseline).width;
-  if (w > max_width && w > 0) scale *= double(max_width) / w;
-  cv::putText(canvas, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
-}
-
 void caption(cv::Mat& canvas, cv::Rect cell, const std::string& text, const cv::Scalar& colour = kBlack) {
-  putFitted(canvas, text, cv::Point(cell.x + 6, cell.y - 8), cell.width - 12, 0.5, colour, 1);
+  putTextFitted(canvas, text, cv::Point(cell.x + 6, cell.y - 8), cell.width - 12, 0.5, colour, 1);
 }
 
 /// A heat overlay of `conf` (any size, [0, 1]) on a greyed copy of the query.
@@ -84,7 +75,7 @@ cv::Mat renderTaskFigure(const TaskFigure& f) {
   const int cols = int(branches) + 1, rows = int(f.rows.size()) + 1;
   const int top = 34;
   cv::Mat canvas(top + rows * (kCell + kTitle), cols * kCell, CV_8UC3, cv::Scalar(245, 245, 245));
-  putFitted(canvas, f.title, cv::Point(8, 24), canvas.cols - 16, 0.7, kBlack, 2);
+  putTextFitted(canvas, f.title, cv::Point(8, 24), canvas.cols - 16, 0.7, kBlack, 2);
   const auto cellRect = [&](int row, int col) { return cv::Rect(col * kCell, top + row * (kCell + kTitle) + kTitle, kCell, kCell); };
   const double ss = f.support.rgb.empty() ? 1.0 : double(kCell) / f.support.rgb.cols;
   const double sq = f.query.rgb.empty() ? 1.0 : double(kCell) / f.query.rgb.cols;
@@ -106,9 +97,9 @@ cv::Mat renderTaskFigure(const TaskFigure& f) {
   }
   for (int c = 2; c < cols; ++c) {
     const cv::Rect r = cellRect(0, c);
-    putFitted(canvas, "rows: confidence map (blue 0 .. red 1)", cv::Point(r.x + 6, r.y + 30), r.width - 12, 0.42,
+    putTextFitted(canvas, "rows: confidence map (blue 0 .. red 1)", cv::Point(r.x + 6, r.y + 30), r.width - 12, 0.42,
               kBlack, 1);
-    putFitted(canvas, "thick: predicted, thin white: true", cv::Point(r.x + 6, r.y + 52), r.width - 12, 0.42, kBlack, 1);
+    putTextFitted(canvas, "thick: predicted, thin white: true", cv::Point(r.x + 6, r.y + 52), r.width - 12, 0.42, kBlack, 1);
   }
 
   for (std::size_t i = 0; i < f.rows.size(); ++i) {
@@ -128,7 +119,7 @@ cv::Mat renderTaskFigure(const TaskFigure& f) {
     }
     const cv::Rect v = cellRect(int(i) + 1, int(branches));
     const std::string verdict = row.success ? "SUCCESS" : "FAILURE";
-    putFitted(canvas, row.label, cv::Point(v.x + 10, v.y + 40), v.width - 20, 0.6, kBlack, 2);
+    putTextFitted(canvas, row.label, cv::Point(v.x + 10, v.y + 40), v.width - 20, 0.6, kBlack, 2);
     cv::putText(canvas, verdict, cv::Point(v.x + 10, v.y + 90), cv::FONT_HERSHEY_SIMPLEX, 1.0,
                 row.success ? kGreen : kRed, 2, cv::LINE_AA);
   }

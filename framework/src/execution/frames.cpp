@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "fewgrasp/core/draw_text.h"
+
 namespace fewgrasp::execution {
 
 void drawGrasp(cv::Mat& rgb, const PlanarGrasp& g, const cv::Scalar& colour, const std::string& label) {
@@ -25,7 +27,7 @@ void drawMarker(cv::Mat& rgb, const Eigen::Vector2d& px, const cv::Scalar& colou
 
 void drawCaption(cv::Mat& rgb, const std::string& text) {
   cv::rectangle(rgb, cv::Rect(0, 0, rgb.cols, 18), cv::Scalar(20, 20, 20), cv::FILLED);
-  cv::putText(rgb, text, cv::Point(4, 13), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(240, 240, 240), 1, cv::LINE_AA);
+  putTextFitted(rgb, text, cv::Point(4, 13), rgb.cols - 8, 0.4, cv::Scalar(240, 240, 240));
 }
 
 }  // namespace fewgrasp::execution

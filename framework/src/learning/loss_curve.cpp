@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/draw_text.h"
 #include "fewgrasp/core/error.h"
 
 namespace fewgrasp::learning {
@@ -154,12 +155,8 @@ void LossCurve::writePng(const std::filesystem::path& path, const std::string& t
               cv::LINE_AA);
   // Legend text shrinks to fit the margin (long column names were clipped at the edge).
   auto legendText = [&](const std::string& text, int y) {
-    const int x = width - right + 85, room = width - x - 4;
-    double scale = 0.45;
-    int baseline = 0;
-    const int w = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width;
-    if (w > room) scale *= double(room) / w;
-    cv::putText(img, text, {x, y}, cv::FONT_HERSHEY_SIMPLEX, scale, black, 1, cv::LINE_AA);
+    const int x = width - right + 85;
+    putTextFitted(img, text, {x, y}, width - x - 4, 0.45, black);
   };
   static const cv::Scalar palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
                                        {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127}};

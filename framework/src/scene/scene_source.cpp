@@ -8,8 +8,10 @@ namespace fewgrasp {
 // Out-of-line destructors: one vtable and type_info, in libfewgrasp (see policy.cpp).
 Environment::~Environment() = default;
 
-void Environment::selectInSequence(int i) {
-  if (i != 0)
+void Environment::selectInSequence(int i) { checkSequenceIndex(i); }
+
+void Environment::checkSequenceIndex(int i) const {
+  if (i < 0 || i >= sequenceLength())
     throw UsageError("environment " + id() + ": target " + std::to_string(i) + " of a sequence of " +
                      std::to_string(sequenceLength()));
 }

@@ -24,9 +24,7 @@ SyntheticEnvironment::SyntheticEnvironment(std::string id, std::shared_ptr<const
 }
 
 void SyntheticEnvironment::selectInSequence(int i) {
-  if (i < 0 || i >= int(tasks_.size()))
-    throw UsageError("environment " + id_ + ": target " + std::to_string(i) + " of a sequence of " +
-                     std::to_string(tasks_.size()));
+  checkSequenceIndex(i);
   current_ = std::size_t(i);
 }
 

@@ -103,7 +103,8 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     }
     return false;
   };
-  int targets = 0, settled = 0, true_picks = 0, tries = 0, in_row = 0;
+  int targets = 0, settled = 0, true_picks = 0, in_row = 0;
+  const int first_try = tally.tries;  // max_attempts counts this target's tries
   for (const auto& o : w.scene().objects) targets += isTarget(*o.model) ? 1 : 0;
   std::vector<Eigen::Vector2d> failed_px;
   std::string stop = "attempt limit reached";
@@ -116,12 +117,11 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     tally.frame(ctx, view, g, colour, what, frames_);
   };
 
-  while (tries < max_attempts_) {
+  while (tally.tries - first_try < max_attempts_) {
     if (targets > 0 && settled >= targets) { stop = "every target placed"; break; }
     const Perception per = perceive(w, ctx.policy, ctx.decoder);
     const DecodedGrasp* g = bestGrasp(per.grasps, branch_, threshold_, failed_px, exclusion_px_);
     if (!g) { stop = fmt::format("no grasp at or above the threshold {:.2f}", threshold_); break; }
-    ++tries;
     ++tally.tries;
     const Eigen::Vector2d g_px(g->pixel.x, g->pixel.y);
     const auto cmd = graspCommand(*g, per.view, gripper_, command_);
@@ -132,7 +132,7 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     double place_yaw = cmd->yaw_rad;
     if (place_ == PlaceMode::Container) {
       const DecodedGrasp* c = bestGrasp(per.grasps, container_branch_, threshold_);
-      if (!c) { stop = "no container grasp at or above the threshold"; --tries; --tally.tries; break; }
+      if (!c) { stop = "no container grasp at or above the threshold"; --tally.tries; break; }
       std::optional<ContainerInterior> inside;
       if (c->second_point_px) {
         const float d = per.view.depthAt(c->second_point_px->x(), c->second_point_px->y());
@@ -145,7 +145,7 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
       } else {
         inside = locateContainerInterior(per.view, c->pixel);
       }
-      if (!inside) { stop = "the container branch's grasp shows no container interior"; --tries; --tally.tries; break; }
+      if (!inside) { stop = "the container branch's grasp shows no container interior"; --tally.tries; break; }
       place_xy = inside->centre.head<2>();
       // Close along the box's across direction, so an object held across its length lies
       // along the box; of the two equivalent yaws take the one nearer the grasp's.

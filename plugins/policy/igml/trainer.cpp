@@ -285,7 +285,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
                     std::chrono::milliseconds(1000 * p.get<std::int64_t>("progress_seconds")));
   const std::size_t first_step = step;
   double meta_sum = 0, adapt_sum = 0;
-  double data_seconds = 0, compute_seconds = 0;  // where the time goes (loading + augmenting vs the network)
+  double data_seconds = 0;  // loading + augmenting; the rest of the loop is the network and validation
   int window = 0;
   double last_val = std::numeric_limits<double>::quiet_NaN(), last_meta = 0, last_adapt = 0;
   const int log_every = p.get<int>("log_every"), validate_every = p.get<int>("validate_every");
@@ -308,7 +308,6 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     clipGradients(grads, grad_clip);
     adam.step(params, grads);
     ++step;
-    compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count() - data_seconds;
     const double tasks = p.get<int>("tasks_per_step");
     meta_sum += loss.item<double>() / tasks;
     adapt_sum += adaptive / tasks;
@@ -335,6 +334,8 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     progress.update(step - first_step, extra);
   }
   progress.finish();
+  const double compute_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count() - data_seconds;
   if (step > first_step)
     spdlog::info("per step: {:.0f} ms loading and augmenting, {:.0f} ms network and validation",
                  1000.0 * data_seconds / double(step - first_step), 1000.0 * compute_seconds / double(step - first_step));

@@ -36,6 +36,10 @@ class Environment {
   /// Makes target `i` of the sequence the current task: support() and truth() then describe
   /// it. Throws UsageError for i outside [0, sequenceLength()).
   virtual void selectInSequence(int i);
+
+ protected:
+  /// Throws UsageError naming this environment when i is outside [0, sequenceLength()).
+  void checkSequenceIndex(int i) const;
 };
 
 }  // namespace fewgrasp
