@@ -5,3 +5,7 @@ include(FewgraspCoreDependencies)
 set(_saved_cxx_flags "${CMAKE_CXX_FLAGS}")
 find_package(Torch REQUIRED)
 set(CMAKE_CXX_FLAGS "${_saved_cxx_flags}")
+
+# jemalloc, linked into the `fewgrasp` program only, not into the exported package (see framework/src/cli/malloc_conf.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(jemalloc REQUIRED IMPORTED_TARGET jemalloc)

@@ -36,7 +36,8 @@ endif()
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(fewgrasp_cli ${_cli_sources})
 set_target_properties(fewgrasp_cli PROPERTIES OUTPUT_NAME fewgrasp)
-target_link_libraries(fewgrasp_cli PRIVATE fewgrasp CLI11::CLI11 opencv::imgcodecs fewgrasp_warnings)
+# jemalloc replaces glibc's malloc in the program (why and its settings: src/cli/malloc_conf.cpp).
+target_link_libraries(fewgrasp_cli PRIVATE fewgrasp CLI11::CLI11 opencv::imgcodecs PkgConfig::jemalloc fewgrasp_warnings)
 target_compile_definitions(fewgrasp_cli PRIVATE FEWGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(fewgrasp_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 

@@ -6,7 +6,6 @@
 #include <spdlog/spdlog.h>
 
 #include "command.h"
-#include "fewgrasp/core/allocator.h"
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/pipeline/diagnostics.h"
 
@@ -26,7 +25,6 @@ const plugin::Registry& registry() {
 
 int main(int argc, char** argv) {
   using namespace fewgrasp::cli;
-  fewgrasp::reexecWithMallocTopPad(argv);  // keeps torch's freed tensors in the heap (allocator.h)
   // Log to stderr so that stdout carries only results (tables, paths).
   spdlog::set_default_logger(spdlog::stderr_color_mt("fewgrasp"));
   spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");

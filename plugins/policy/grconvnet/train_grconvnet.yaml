@@ -15,11 +15,11 @@ policy:
 training:
   dataset: ../../../build-grconv/datasets/default
   split: train
-  steps: 40               # a fixed step count keeps training deterministic (a time limit would not);
-                          # 10 to 25 s per batch of 8 here, so 40 steps fit the time left (see docs/RESULTS.md)
+  steps: 900              # a fixed step count keeps training deterministic (a time limit would not);
+                          # ~7 s per batch of 8 here with 2 threads (see docs/RESULTS.md)
   batch_size: 8
   learning_rate: 0.001
   checkpoint_every: 25
-  validate_every: 50
+  validate_every: 100
   validation_examples: 30
   augment: true

@@ -8,7 +8,8 @@ namespace fewgrasp::learning {
 /// sampling uses fewgrasp::Rng; together a seed fixes a run.
 void seedTorch(std::uint64_t seed);
 
-/// Sets torch's intra-op threads (1 while other heavy jobs share the machine).
+/// Sets torch's intra-op threads, and OpenBLAS's when it is the BLAS in use (1 while other
+/// heavy jobs share the machine).
 /// Throws InputError for threads < 1.
 void setTorchThreads(int threads);
 
