@@ -14,6 +14,7 @@
 #include "fewgrasp/execution/episode.h"
 #include "fewgrasp/execution/frames.h"
 #include "fewgrasp/execution/grasp_outcome.h"
+#include "fewgrasp/execution/held_footprint.h"
 #include "fewgrasp/execution/placement.h"
 #include "fewgrasp/execution/simulated_arm.h"
 
@@ -152,6 +153,9 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
       const double a = inside->across_yaw_rad;
       place_yaw = std::abs(std::remainder(a - cmd->yaw_rad, 2 * M_PI)) <= M_PI / 2 ? a : a + M_PI;
     }
+    // The place point is for the object's middle: shift the gripper by where the object lies
+    // relative to it (a bulb held by its base would otherwise hang over the box's wall).
+    if (const auto footprint = heldFootprint(per.view, g->pixel, *cmd)) place_xy = tcpForObjectAt(place_xy, place_yaw, *footprint);
 
     if (const auto plan = planPick(ctx.planner, *cmd, per.view, Eigen::Vector3d(place_xy.x(), place_xy.y(), 0.15),
                                    ctx.seed * 1000 + std::uint64_t(tally.tries));

@@ -1,8 +1,10 @@
 #include "experiment_scenes.h"
 
 #include <algorithm>
+#include <functional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/random.h"
@@ -42,6 +44,50 @@ double halfExtent(const world::Part& p, bool along_x) {
   double lo = 1e9, hi = -1e9;
   for (const auto& v : p.outline) { lo = std::min(lo, along_x ? v.x() : v.y()); hi = std::max(hi, along_x ? v.x() : v.y()); }
   return (hi - lo) / 2;
+}
+
+// The footprint's extents along the object's own x and y axes.
+Eigen::Vector2d footprintSize(const world::ObjectModel& m) {
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (const auto& part : m.parts)
+    for (const auto& v : part.outline) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+  return hi - lo;
+}
+
+// Whether `object` can lie inside `box` (its floor part is the inside) with `margin` to spare
+// on each axis: its short side across the box, its long side along it.
+bool fitsInside(const world::ObjectModel& object, const world::ObjectModel& box, double margin) {
+  const auto floor = std::find_if(box.parts.begin(), box.parts.end(), [](const world::Part& p) { return p.name == "floor"; });
+  if (floor == box.parts.end()) return false;
+  world::ObjectModel inside{box.id, box.family, {*floor}, {}};
+  const Eigen::Vector2d o = footprintSize(object), b = footprintSize(inside);
+  return o.minCoeff() + margin <= b.minCoeff() && o.maxCoeff() + margin <= b.maxCoeff();
+}
+
+// A box and targets of `families` (ids from `id_of`) that each fit inside it on their own: the
+// families' size ranges overlap the box's, so an unlucky draw (a 7 cm fruit in a box 6 cm wide
+// inside) could not be put away at all. Each target is drawn again up to a limit, then the box
+// too; throws if no draw fits.
+std::pair<ModelPtr, std::vector<ModelPtr>> buildBoxAndTargets(const std::vector<std::string>& families,
+                                                               const std::function<std::string(std::size_t)>& id_of,
+                                                               Rng& rng) {
+  constexpr int kBoxTries = 100, kTargetTries = 20;
+  constexpr double kMargin = 0.01;
+  for (int b = 0; b < kBoxTries; ++b) {
+    ModelPtr box = build("box", "box_o2", rng);
+    std::vector<ModelPtr> targets;
+    for (std::size_t k = 0; k < families.size(); ++k) {
+      for (int t = 0; t < kTargetTries && targets.size() == k; ++t) {
+        ModelPtr m = build(families[k], id_of(k), rng);
+        if (fitsInside(*m, *box, kMargin)) targets.push_back(m);
+      }
+      if (targets.size() == k) break;
+    }
+    if (targets.size() == families.size()) return {box, targets};
+  }
+  throw InputError(fmt::format("experiment_scenes: no box and {} drawn in {} x {} tries fit together ({} m to spare "
+                               "on each side); take the family that does not fit out of `families` for pick_place",
+                               fmt::join(families, ", "), kBoxTries, kTargetTries, kMargin / 2));
 }
 
 // What one episode is made of.
@@ -158,10 +204,11 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
     case Scenario::PickPlace: {
       if (ordered_) {
         // One target per family, all in one scene with one box; the tasks name them in order.
-        const ModelPtr box = build("box", "box_o2", objects);
+        const auto [box, targets] = buildBoxAndTargets(
+            families_, [&](std::size_t k) { return fmt::format("{}_{}", k + 1, families_[k]); }, objects);
         std::vector<std::string> exclude = {"box", "hole_block"};
         for (std::size_t k = 0; k < families_.size(); ++k) {
-          const ModelPtr t = build(families_[k], fmt::format("{}_{}", k + 1, families_[k]), objects);
+          const ModelPtr& t = targets[k];
           s.targets.push_back(t);
           s.sequence.push_back({t->id, box->id});
           exclude.push_back(families_[k]);
@@ -173,8 +220,8 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
         s.label = "ordered";
         break;
       }
-      const ModelPtr target = build(kind, kind + "_target", objects);
-      const ModelPtr box = build("box", "box_o2", objects);
+      const auto [box, fitting] = buildBoxAndTargets({kind}, [&](std::size_t) { return kind + "_target"; }, objects);
+      const ModelPtr target = fitting.front();
       s.targets = {target, box};
       for (int k = 1; k < copies_; ++k) s.targets.push_back(target);  // identical instances
       s.points.assign(s.targets.size(), 0);

@@ -1,0 +1,44 @@
+#pragma once
+/// @file Where the object under a grasp lies relative to the gripper, read from the depth image
+/// before the grasp: so that a place command can put the object's middle, not the gripper's,
+/// where the object should go.
+///
+/// A light bulb held by its base or a mug by its handle hangs far off the tool centre point; a
+/// place point computed for the object (the middle of a box's inside) then puts most of the
+/// object over the box's wall.
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "fewgrasp/core/grasp.h"
+#include "fewgrasp/core/rgbd_image.h"
+
+namespace fewgrasp::execution {
+
+/// How the object seen under a grasp is cut out of the depth image.
+struct FootprintOptions {
+  double min_height_m = 0.005;  ///< surface at least this high above the table counts as object
+  double max_step_m = 0.008;    ///< neighbouring pixels further apart in height belong to different objects
+  double max_radius_m = 0.12;   ///< nothing further than this from the grasp point is searched
+  double seed_search_px = 4.0;  ///< grasp pixel on a gap (a mug's handle): start at the nearest raised pixel
+};
+
+/// The footprint of the object under a grasp, in the gripper's frame at the moment of grasping
+/// (x along the grasp's yaw, y to its left; origin at the tool centre point).
+struct HeldFootprint {
+  Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();  ///< footprint centroid
+  double radius_m = 0;                                 ///< farthest footprint point from the centroid
+  int pixels = 0;                                      ///< pixels that made the footprint
+};
+
+/// Cuts the raised surface connected to `pixel` (the grasp in the image) out of `view`'s depth
+/// and returns its centroid relative to `command` (the TCP position and yaw the arm will use).
+/// nullopt when no raised surface is within `seed_search_px` of the grasp pixel.
+std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGrasp& pixel,
+                                           const InstanceGrasp& command, const FootprintOptions& options = {});
+
+/// The TCP position that puts a held object's footprint centroid at `object_xy` when the
+/// gripper is turned to `place_yaw_rad`.
+Eigen::Vector2d tcpForObjectAt(const Eigen::Vector2d& object_xy, double place_yaw_rad, const HeldFootprint& footprint);
+
+}  // namespace fewgrasp::execution
