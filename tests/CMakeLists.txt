@@ -11,6 +11,8 @@ function(fewgrasp_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE fewgrasp GTest::gtest GTest::gtest_main GTest::gmock
                         fewgrasp_warnings ${T_LIBRARIES})
+  # tests/support: helpers shared by tests of several areas (flat_image.h).
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   target_compile_definitions(${name} PRIVATE
     FEWGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FEWGRASP_BINARY_DIR="${PROJECT_BINARY_DIR}"

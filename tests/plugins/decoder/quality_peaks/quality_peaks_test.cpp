@@ -7,24 +7,13 @@
 
 #include "fewgrasp/core/error.h"
 #include "quality_peaks_decoder.h"
+#include "flat_image.h"
 
 namespace fewgrasp::quality_peaks {
 namespace {
 
 RgbdImage topDownImage(int size, float depth_m) {
-  PinholeIntrinsics k;
-  k.fx = k.fy = 500;
-  k.cx = k.cy = size / 2.0;
-  k.width = k.height = size;
-  // Camera 0.7 m above the base, looking down: camera x = robot x, camera y = -robot y.
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  T.translation() << 0.4, 0.0, 0.7;
-  RgbdImage im;
-  im.camera = CameraModel(k, T);
-  im.rgb = cv::Mat(size, size, CV_8UC3, cv::Scalar::all(128));
-  im.depth = cv::Mat(size, size, CV_32FC1, cv::Scalar(depth_m));
-  return im;
+  return test::flatImage(size, 500, depth_m, cv::Scalar::all(128), test::CameraPose::LookingDown);
 }
 
 /// Maps of `cells` x `cells` over a 448 image with one Gaussian quality blob per grasp.

@@ -3,6 +3,7 @@
 
 #include "fewgrasp/core/error.h"
 #include "single_decoder.h"
+#include "flat_image.h"
 
 using namespace fewgrasp;
 
@@ -25,15 +26,7 @@ void put(GraspMaps& m, int b, int row, int col, int bin, int width_class, float 
   m.branches[b][6 + width_class].at<float>(row, col) = value;
 }
 
-RgbdImage scene() {
-  RgbdImage im;
-  im.rgb = cv::Mat(448, 448, CV_8UC3, cv::Scalar(100, 100, 100));
-  im.depth = cv::Mat(448, 448, CV_32FC1, cv::Scalar(0.5f));
-  PinholeIntrinsics k{560, 560, 224, 224, 448, 448};
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  im.camera = CameraModel(k, T);
-  return im;
-}
+RgbdImage scene() { return test::flatImage(448, 560, 0.5f, cv::Scalar(100, 100, 100)); }
 
 decoders::SingleDecoder make(double threshold, int max_instances, double nms = 3.0) {
   plugin::Params p = plugin::Params::defaults(decoders::SingleDecoder::schema());

@@ -5,25 +5,12 @@
 
 #include "fewgrasp/core/error.h"
 #include "two_point_decoder.h"
+#include "flat_image.h"
 
 namespace fewgrasp::two_point {
 namespace {
 
-RgbdImage image448() {
-  PinholeIntrinsics k;
-  k.fx = k.fy = 500;
-  k.cx = k.cy = 224;
-  k.width = k.height = 448;
-  Eigen::Isometry3d T;
-  T.setIdentity();
-  T.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // looking down
-  T.translation() << 0.4, 0.0, 0.7;
-  RgbdImage im;
-  im.camera = CameraModel(k, T);
-  im.rgb = cv::Mat(448, 448, CV_8UC3, cv::Scalar::all(100));
-  im.depth = cv::Mat(448, 448, CV_32FC1, cv::Scalar(0.68f));
-  return im;
-}
+RgbdImage image448() { return test::flatImage(448, 500, 0.68f, cv::Scalar::all(100), test::CameraPose::LookingDown); }
 
 /// Adds to branch `b` a Gaussian blob (sigma 1 cell) at fractional cell (cx, cy) whose strongest
 /// primitives are orientation bin `bin` and width class `wclass`.

@@ -8,19 +8,13 @@
 #include "grconvnet_input.h"
 #include "grconvnet_network.h"
 #include "grconvnet_policy.h"
+#include "flat_image.h"
 
 namespace fewgrasp::grconvnet {
 namespace {
 
 RgbdImage syntheticImage(int size) {
-  PinholeIntrinsics k;
-  k.fx = k.fy = 600;
-  k.cx = k.cy = size / 2.0;
-  k.width = k.height = size;
-  RgbdImage im;
-  im.camera = CameraModel(k, Eigen::Isometry3d::Identity());
-  im.rgb = cv::Mat(size, size, CV_8UC3, cv::Scalar(90, 120, 150));
-  im.depth = cv::Mat(size, size, CV_32FC1, cv::Scalar(0.6f));
+  RgbdImage im = test::flatImage(size, 600, 0.6f, cv::Scalar(90, 120, 150));
   cv::Mat roi = im.depth(cv::Rect(size / 3, size / 3, size / 4, size / 6));
   roi.setTo(0.55f);  // a box standing 5 cm proud of the table
   im.rgb(cv::Rect(size / 3, size / 3, size / 4, size / 6)).setTo(cv::Scalar(200, 30, 30));

@@ -7,21 +7,12 @@
 
 #include "fewgrasp/core/error.h"
 #include "template_match_policy.h"
+#include "flat_image.h"
 
 namespace fewgrasp::template_match {
 namespace {
 
-RgbdImage table() {
-  PinholeIntrinsics k;
-  k.fx = k.fy = 500;
-  k.cx = k.cy = 224;
-  k.width = k.height = 448;
-  RgbdImage im;
-  im.camera = CameraModel(k, Eigen::Isometry3d::Identity());
-  im.rgb = cv::Mat(448, 448, CV_8UC3, cv::Scalar(120, 110, 100));
-  im.depth = cv::Mat(448, 448, CV_32FC1, cv::Scalar(0.60f));
-  return im;
-}
+RgbdImage table() { return test::flatImage(448, 500, 0.60f, cv::Scalar(120, 110, 100)); }
 
 /// Rotates a point given relative to `c` counter-clockwise as seen by `deg`.
 cv::Point2d turn(cv::Point2d d, double deg) {
