@@ -71,7 +71,9 @@ TEST(SimulatedArm, ReleasedIntoABoxItLiesInsideOnTheWallsItRestsOnTheRim) {
       EXPECT_NEAR(p.pose.base_z, 0.004, 1e-9);  // on the floor
       EXPECT_EQ(p.support, int(bin));
     }
-    if (expected == Containment::OnRim) EXPECT_NEAR(p.pose.base_z, 0.045, 1e-9);
+    if (expected == Containment::OnRim) {
+      EXPECT_NEAR(p.pose.base_z, 0.045, 1e-9);
+    }
   }
 }
 

@@ -108,7 +108,9 @@ TEST(Ur5Kinematics, SingularWristUsesTheRequestedWrist3Angle) {
   ASSERT_GT(sol.count, 0);
   for (int s = 0; s < sol.count; ++s) {
     EXPECT_LT(poseError(k.forward(sol.q[s]), t), 1e-9);
-    if (std::abs(std::sin(sol.q[s][4])) < 1e-9) EXPECT_NEAR(sol.q[s][5], 0.7, 1e-12);
+    if (std::abs(std::sin(sol.q[s][4])) < 1e-9) {
+      EXPECT_NEAR(sol.q[s][5], 0.7, 1e-12);
+    }
   }
 }
 

@@ -63,7 +63,9 @@ TEST(Families, DesignatedGraspsLieOnTheIntendedPartAcrossItAndFit) {
         const auto top = part.topAt(dp.position);
         ASSERT_TRUE(top.has_value());
         for (const auto& other : m.parts)
-          if (auto t = other.topAt(dp.position)) EXPECT_LE(*t, *top + 1e-9) << other.name << " covers " << dp.part;
+          if (auto t = other.topAt(dp.position)) {
+            EXPECT_LE(*t, *top + 1e-9) << other.name << " covers " << dp.part;
+          }
         EXPECT_GT(dp.width_m, 0.0);
         EXPECT_LE(dp.width_m, 0.085) << "wider than the gripper stroke";
         std::vector<double> angles = {dp.closing_angle_rad};
@@ -85,7 +87,7 @@ TEST(Families, DesignatedGraspsLieOnTheIntendedPartAcrossItAndFit) {
         if (dp.second_point) {
           // p2 lies on the object, or inside it where the object surrounds a hole or a cavity.
           bool enclosed = true;
-          for (const Eigen::Vector2d d : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)}) {
+          for (const Eigen::Vector2d& d : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)}) {
             bool hit = false;
             for (double t = 0; t < 0.06 && !hit; t += 0.0005) hit = onAnyPart(m, *dp.second_point + t * d);
             enclosed = enclosed && hit;
