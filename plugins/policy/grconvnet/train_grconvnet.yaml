@@ -15,7 +15,7 @@ policy:
 training:
   dataset: ../../../build-grconv/datasets/default
   split: train
-  steps: 700              # a fixed step count keeps training deterministic (a time limit would not);
+  steps: 900              # a fixed step count keeps training deterministic (a time limit would not);
                           # ~7 s per batch of 8 here with 2 threads (see docs/RESULTS.md)
   batch_size: 8
   learning_rate: 0.001
