@@ -6,8 +6,6 @@
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
-#include "fewgrasp/execution/grasp_command.h"
-
 namespace fewgrasp::execution {
 
 std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGrasp& pixel,
@@ -66,7 +64,6 @@ std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGr
     }
   if (xy.empty()) return std::nullopt;
   HeldFootprint f;
-  f.pixels = int(xy.size());
   const Eigen::Vector2d centroid = sum / double(xy.size());
   for (const auto& p : xy) f.radius_m = std::max(f.radius_m, (p - centroid).norm());
   f.centre_m = Eigen::Rotation2Dd(-command.yaw_rad) * (centroid - tcp);

@@ -57,10 +57,10 @@ Eigen::Vector2d footprintSize(const world::ObjectModel& m) {
 // Whether `object` can lie inside `box` (its floor part is the inside) with `margin` to spare
 // on each axis: its short side across the box, its long side along it.
 bool fitsInside(const world::ObjectModel& object, const world::ObjectModel& box, double margin) {
-  const auto floor = std::find_if(box.parts.begin(), box.parts.end(), [](const world::Part& p) { return p.name == "floor"; });
-  if (floor == box.parts.end()) return false;
-  world::ObjectModel inside{box.id, box.family, {*floor}, {}};
-  const Eigen::Vector2d o = footprintSize(object), b = footprintSize(inside);
+  const int floor = box.partIndex("floor");
+  if (floor < 0) return false;
+  const world::Part& f = box.parts[std::size_t(floor)];
+  const Eigen::Vector2d o = footprintSize(object), b(2 * halfExtent(f, true), 2 * halfExtent(f, false));
   return o.minCoeff() + margin <= b.minCoeff() && o.maxCoeff() + margin <= b.maxCoeff();
 }
 

@@ -28,7 +28,6 @@ struct FootprintOptions {
 struct HeldFootprint {
   Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();  ///< footprint centroid
   double radius_m = 0;                                 ///< farthest footprint point from the centroid
-  int pixels = 0;                                      ///< pixels that made the footprint
 };
 
 /// Cuts the raised surface connected to `pixel` (the grasp in the image) out of `view`'s depth
