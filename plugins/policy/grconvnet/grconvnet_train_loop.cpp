@@ -53,7 +53,13 @@ learning::NamedTensors adamState(torch::optim::Adam& adam, GrConvNetPolicy& poli
 }  // namespace
 
 TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
-  const TrainOptions o = TrainOptions::from(request.params);
+  const TrainOptions o = [&] {
+    try {
+      return TrainOptions::from(request.params);
+    } catch (const InputError& e) {
+      throw InputError(request.config_file.string() + ": " + e.what());
+    }
+  }();
   learning::setTorchThreads(request.threads);
   const auto start = std::chrono::steady_clock::now();
   const dataset::Dataset data = dataset::Dataset::open(o.dataset);
@@ -111,6 +117,12 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       {"dataset_name", data.info().name}, {"seed", std::to_string(request.seed)},
       {"split", o.split}, {"batch_size", std::to_string(o.batch_size)},
       {"learning_rate", fmt(o.learning_rate)}};
+  if (!o.learning_rate_milestones.empty()) {
+    std::string m;
+    for (const std::int64_t v : o.learning_rate_milestones) m += (m.empty() ? "" : ",") + std::to_string(v);
+    meta["learning_rate_milestones"] = m;
+    meta["learning_rate_gamma"] = fmt(o.learning_rate_gamma);
+  }
   const auto save = [&](const std::filesystem::path& file, bool with_optimiser) {
     meta["step"] = std::to_string(step);
     // Adam's moments travel in last.pt so that resume continues the optimiser; final.pt is
@@ -143,6 +155,8 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
     }
     const Batch b = makeBatch(batch, input_size_, targets);
     net_->train();
+    for (auto& group : adam.param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learningRateAt(step));
     adam.zero_grad();
     torch::Tensor loss = trainingLoss(net_->forward(b.inputs), b.targets);
     loss.backward();

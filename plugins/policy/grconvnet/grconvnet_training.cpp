@@ -1,5 +1,6 @@
 #include "grconvnet_training.h"
 
+#include "fewgrasp/core/error.h"
 #include "fewgrasp/decoder/decoder.h"
 #include "fewgrasp/evaluation/metric.h"
 #include "fewgrasp/evaluation/task_evaluation.h"
@@ -15,6 +16,10 @@ plugin::ParamSchema TrainOptions::schema() {
   s.integer("steps", 2000, "optimiser steps (batches) in total").range(1, 10000000);
   s.integer("batch_size", 8, "images per batch (the authors' value: 8)").range(1, 256);
   s.number("learning_rate", 1e-3, "Adam learning rate").range(1e-7, 1.0);
+  s.integers("learning_rate_milestones", std::vector<std::int64_t>{},
+             "steps after which the learning rate is multiplied by learning_rate_gamma (ascending)")
+      .atLeast(1);
+  s.number("learning_rate_gamma", 0.1, "factor applied to the learning rate at each milestone").range(1e-6, 1.0);
   s.integer("checkpoint_every", 50, "steps between writes of last.pt and the loss curve").range(1, 1000000);
   s.integer("validate_every", 50, "steps between validation passes (0 = never)").range(0, 1000000);
   s.integer("validation_examples", 40, "held-out examples judged at each validation").range(1, 100000);
@@ -31,13 +36,31 @@ TrainOptions TrainOptions::from(const plugin::Params& p) {
   o.steps = p.get<int>("steps");
   o.batch_size = p.get<int>("batch_size");
   o.learning_rate = p.get<double>("learning_rate");
+  o.learning_rate_milestones = p.get<std::vector<std::int64_t>>("learning_rate_milestones");
+  o.learning_rate_gamma = p.get<double>("learning_rate_gamma");
   o.checkpoint_every = p.get<int>("checkpoint_every");
   o.validate_every = p.get<int>("validate_every");
   o.validation_examples = p.get<int>("validation_examples");
   o.time_limit_minutes = p.get<double>("time_limit_minutes");
   o.augment = p.get<bool>("augment");
   o.jaw_fraction = p.get<double>("jaw_fraction");
+  o.validate();
   return o;
+}
+
+void TrainOptions::validate() const {
+  const auto& m = learning_rate_milestones;
+  for (std::size_t i = 1; i < m.size(); ++i)
+    if (m[i] <= m[i - 1])
+      throw InputError("training.learning_rate_milestones: " + std::to_string(m[i]) + " follows " +
+                       std::to_string(m[i - 1]) + "; expected strictly ascending step numbers");
+}
+
+double TrainOptions::learningRateAt(std::size_t step) const {
+  double lr = learning_rate;
+  for (const std::int64_t m : learning_rate_milestones)
+    if (std::int64_t(step) >= m) lr *= learning_rate_gamma;
+  return lr;
 }
 
 std::vector<PlanarGrasp> indiscriminateLabels(const dataset::ExampleData& example) {
