@@ -150,6 +150,25 @@ TEST(LossCurve, MalformedCsvNamesFileAndLine) {
   EXPECT_THAT(expectThrowMessage([&] { LossCurve::readCsv(file); }), HasSubstr("bad_curve.csv:3"));
 }
 
+TEST(LossCurve, AxisTicksAreRoundValuesInsideTheRange) {
+  EXPECT_EQ(axisTicks(1, 900, false), (std::vector<double>{200, 400, 600, 800}));
+  EXPECT_EQ(axisTicks(0, 1700, false), (std::vector<double>{0, 500, 1000, 1500}));
+  const std::vector<double> small = axisTicks(0.0113, 0.0142, false);
+  ASSERT_GE(small.size(), 3u);
+  for (double v : small) {
+    EXPECT_GE(v, 0.0113);
+    EXPECT_LE(v, 0.0142);
+  }
+  EXPECT_NEAR(small[1] - small[0], 0.0005, 1e-12);
+  // Log: 1-2-5 per decade; only powers of ten once those would be too many.
+  const std::vector<double> log = axisTicks(0.0143, 2.55, true);
+  ASSERT_EQ(log.size(), 7u);
+  EXPECT_DOUBLE_EQ(log.front(), 0.02);
+  EXPECT_DOUBLE_EQ(log.back(), 2.0);
+  EXPECT_EQ(axisTicks(1e-5, 10, true).size(), 7u);
+  EXPECT_TRUE(axisTicks(5, 5, false).empty());
+}
+
 TEST(LossCurve, PngIsAPlotWithDrawnCurves) {
   LossCurve curve({"meta"});
   for (int i = 1; i <= 50; ++i) curve.add(i, {1.0 / i});

@@ -31,7 +31,44 @@ std::string formatNumber(double v) {
   return buf;
 }
 
+// Tick labels: whole numbers in full (1500, not 1.5e+03), others to three significant digits.
+std::string formatTick(double v) {
+  char buf[32];
+  if (std::abs(v) < 1e7 && v == std::round(v))
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
 }  // namespace
+
+std::vector<double> axisTicks(double lo, double hi, bool log_scale) {
+  std::vector<double> out;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return out;
+  if (log_scale && lo > 0) {
+    for (const bool every_mantissa : {true, false}) {
+      out.clear();
+      for (int k = int(std::floor(std::log10(lo))); k <= int(std::ceil(std::log10(hi))); ++k)
+        for (const double m : {1.0, 2.0, 5.0}) {
+          const double v = m * std::pow(10.0, k);
+          if ((every_mantissa || m == 1.0) && v >= lo * (1 - 1e-12) && v <= hi * (1 + 1e-12)) out.push_back(v);
+        }
+      if (out.size() <= 8) break;
+    }
+    if (out.size() >= 2) return out;
+    out.clear();  // under a decade and no round value inside: fall back to linear ticks
+  }
+  // The smallest 1-2-5 step that gives at most 7 ticks.
+  const double raw = (hi - lo) / 7.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10 * decade;
+  for (const double m : {1.0, 2.0, 5.0})
+    if (m * decade >= raw) { step = m * decade; break; }
+  // Each tick as index * step (not a running sum), so 0.0125 does not come out as 0.012500000001.
+  for (double i = std::ceil(lo / step - 1e-9); i * step <= hi + 1e-9 * step; i += 1) out.push_back(i * step);
+  return out;
+}
 
 LossCurve::LossCurve(std::vector<std::string> columns) : columns_(std::move(columns)) {
   if (columns_.empty()) throw UsageError("LossCurve: no columns");
@@ -133,20 +170,23 @@ void LossCurve::writePng(const std::filesystem::path& path, const std::string& t
     return cv::Point(xOf(step), int(plot.y + plot.height - std::clamp(v, 0.0, 1.0) * plot.height));
   };
   const cv::Scalar black(0, 0, 0), grey(220, 220, 220);
-  // Axes with 5 ticks each; y tick labels show the value, not its logarithm.
-  for (int i = 0; i <= 5; ++i) {
-    const double fy = y0 + (y1 - y0) * i / 5.0;
-    const int yy = int(plot.y + plot.height - double(i) / 5.0 * plot.height);
+  // Grid lines and labels at round values (axisTicks); y labels show the value, not its log.
+  for (const double v : axisTicks(log_y ? std::pow(10.0, y0) : y0, log_y ? std::pow(10.0, y1) : y1, log_y)) {
+    const int yy = px(x0, v).y;
     cv::line(img, {plot.x, yy}, {plot.x + plot.width, yy}, grey, 1);
-    cv::putText(img, formatNumber(log_y ? std::pow(10.0, fy) : fy), {4, yy + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
-                cv::LINE_AA);
-    if (any_rate)
-      cv::putText(img, std::to_string(20 * i) + "%", {plot.x + plot.width + 6, yy + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                  black, 1, cv::LINE_AA);
-    const double fx = x0 + (x1 - x0) * i / 5.0;
-    const int xx = int(plot.x + double(i) / 5.0 * plot.width);
+    cv::putText(img, formatTick(v), {4, yy + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1, cv::LINE_AA);
+  }
+  if (any_rate)
+    for (int i = 0; i <= 5; ++i) {
+      const int yy = pxRate(x0, 0.2 * i).y;
+      cv::line(img, {plot.x + plot.width, yy}, {plot.x + plot.width + 4, yy}, black, 1);
+      cv::putText(img, std::to_string(20 * i) + "%", {plot.x + plot.width + 6, yy + 4}, cv::FONT_HERSHEY_SIMPLEX,
+                  0.4, black, 1, cv::LINE_AA);
+    }
+  for (const double fx : axisTicks(x0, x1, false)) {
+    const int xx = xOf(fx);
     cv::line(img, {xx, plot.y + plot.height}, {xx, plot.y + plot.height + 5}, black, 1);
-    cv::putText(img, formatNumber(fx), {xx - 15, plot.y + plot.height + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
+    cv::putText(img, formatTick(fx), {xx - 12, plot.y + plot.height + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
                 cv::LINE_AA);
   }
   cv::rectangle(img, plot, black, 1);
