@@ -11,12 +11,14 @@
 
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/learning/checkpoint.h"
+#include "fewgrasp/learning/lr_schedule.h"
 #include "fewgrasp/learning/loss_curve.h"
 #include "fewgrasp/learning/tensor.h"
 
 namespace fs = std::filesystem;
 using namespace fewgrasp;
 using namespace fewgrasp::learning;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 namespace {
@@ -148,6 +150,28 @@ TEST(LossCurve, MalformedCsvNamesFileAndLine) {
   const fs::path file = scratch("bad_curve.csv");
   { std::ofstream(file) << "step,meta\n1,0.5\n2,abc\n"; }
   EXPECT_THAT(expectThrowMessage([&] { LossCurve::readCsv(file); }), HasSubstr("bad_curve.csv:3"));
+}
+
+TEST(MultiStepSchedule, RateDropsByGammaAtEachMilestone) {
+  MultiStepSchedule s;
+  s.base = 1e-3;
+  s.milestones = {100, 150};
+  s.gamma = 0.5;
+  s.validate("training.meta_lr_milestones");
+  EXPECT_DOUBLE_EQ(s.at(0), 1e-3);
+  EXPECT_DOUBLE_EQ(s.at(99), 1e-3);
+  EXPECT_DOUBLE_EQ(s.at(100), 5e-4);
+  EXPECT_DOUBLE_EQ(s.at(149), 5e-4);
+  EXPECT_DOUBLE_EQ(s.at(150), 2.5e-4);
+  EXPECT_DOUBLE_EQ(s.at(100000), 2.5e-4);
+  EXPECT_DOUBLE_EQ(MultiStepSchedule{}.at(5000), 1e-3);  // no milestones: constant
+}
+
+TEST(MultiStepSchedule, MilestonesOutOfOrderAreAnInputErrorNamingTheKey) {
+  MultiStepSchedule s;
+  s.milestones = {200, 200};
+  EXPECT_THAT(expectThrowMessage([&] { s.validate("training.meta_lr_milestones"); }),
+              AllOf(HasSubstr("training.meta_lr_milestones"), HasSubstr("200 follows 200"), HasSubstr("ascending")));
 }
 
 TEST(LossCurve, AxisTicksAreRoundValuesInsideTheRange) {

@@ -86,7 +86,7 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
   const auto final_file = request.output_dir / "final.pt";
   const auto loss_csv = request.output_dir / "loss.csv", loss_png = request.output_dir / "loss.png";
 
-  torch::optim::Adam adam(net_->parameters(), torch::optim::AdamOptions(o.learning_rate));
+  torch::optim::Adam adam(net_->parameters(), torch::optim::AdamOptions(o.learning_rate.base));
   learning::LossCurve curve({"train_loss", "validation_success"});
   std::size_t step = 0;
   if (request.resume && std::filesystem::exists(last)) {
@@ -116,12 +116,12 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       {"dataset", o.dataset.string()}, {"dataset_seed", std::to_string(data.info().seed)},
       {"dataset_name", data.info().name}, {"seed", std::to_string(request.seed)},
       {"split", o.split}, {"batch_size", std::to_string(o.batch_size)},
-      {"learning_rate", fmt(o.learning_rate)}};
-  if (!o.learning_rate_milestones.empty()) {
+      {"learning_rate", fmt(o.learning_rate.base)}};
+  if (!o.learning_rate.milestones.empty()) {
     std::string m;
-    for (const std::int64_t v : o.learning_rate_milestones) m += (m.empty() ? "" : ",") + std::to_string(v);
+    for (const std::int64_t v : o.learning_rate.milestones) m += (m.empty() ? "" : ",") + std::to_string(v);
     meta["learning_rate_milestones"] = m;
-    meta["learning_rate_gamma"] = fmt(o.learning_rate_gamma);
+    meta["learning_rate_gamma"] = fmt(o.learning_rate.gamma);
   }
   const auto save = [&](const std::filesystem::path& file, bool with_optimiser) {
     meta["step"] = std::to_string(step);
@@ -156,7 +156,7 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
     const Batch b = makeBatch(batch, input_size_, targets);
     net_->train();
     for (auto& group : adam.param_groups())
-      static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learningRateAt(step));
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learning_rate.at(step));
     adam.zero_grad();
     torch::Tensor loss = trainingLoss(net_->forward(b.inputs), b.targets);
     loss.backward();

@@ -1,6 +1,5 @@
 #include "grconvnet_training.h"
 
-#include "fewgrasp/core/error.h"
 #include "fewgrasp/decoder/decoder.h"
 #include "fewgrasp/evaluation/metric.h"
 #include "fewgrasp/evaluation/task_evaluation.h"
@@ -35,32 +34,17 @@ TrainOptions TrainOptions::from(const plugin::Params& p) {
   o.split = p.get<std::string>("split");
   o.steps = p.get<int>("steps");
   o.batch_size = p.get<int>("batch_size");
-  o.learning_rate = p.get<double>("learning_rate");
-  o.learning_rate_milestones = p.get<std::vector<std::int64_t>>("learning_rate_milestones");
-  o.learning_rate_gamma = p.get<double>("learning_rate_gamma");
+  o.learning_rate.base = p.get<double>("learning_rate");
+  o.learning_rate.milestones = p.get<std::vector<std::int64_t>>("learning_rate_milestones");
+  o.learning_rate.gamma = p.get<double>("learning_rate_gamma");
+  o.learning_rate.validate("training.learning_rate_milestones");
   o.checkpoint_every = p.get<int>("checkpoint_every");
   o.validate_every = p.get<int>("validate_every");
   o.validation_examples = p.get<int>("validation_examples");
   o.time_limit_minutes = p.get<double>("time_limit_minutes");
   o.augment = p.get<bool>("augment");
   o.jaw_fraction = p.get<double>("jaw_fraction");
-  o.validate();
   return o;
-}
-
-void TrainOptions::validate() const {
-  const auto& m = learning_rate_milestones;
-  for (std::size_t i = 1; i < m.size(); ++i)
-    if (m[i] <= m[i - 1])
-      throw InputError("training.learning_rate_milestones: " + std::to_string(m[i]) + " follows " +
-                       std::to_string(m[i - 1]) + "; expected strictly ascending step numbers");
-}
-
-double TrainOptions::learningRateAt(std::size_t step) const {
-  double lr = learning_rate;
-  for (const std::int64_t m : learning_rate_milestones)
-    if (std::int64_t(step) >= m) lr *= learning_rate_gamma;
-  return lr;
 }
 
 std::vector<PlanarGrasp> indiscriminateLabels(const dataset::ExampleData& example) {

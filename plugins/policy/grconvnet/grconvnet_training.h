@@ -8,6 +8,7 @@
 #include <torch/torch.h>
 
 #include "fewgrasp/dataset/dataset.h"
+#include "fewgrasp/learning/lr_schedule.h"
 #include "fewgrasp/plugin/params.h"
 #include "grconvnet_input.h"
 #include "grconvnet_network.h"
@@ -22,11 +23,8 @@ struct TrainOptions {
   std::string split = "train";
   int steps = 2000;            ///< optimiser steps (batches)
   int batch_size = 8;
-  double learning_rate = 1e-3;
-  /// Steps after which the learning rate is multiplied by learning_rate_gamma (PyTorch's
-  /// MultiStepLR); strictly ascending, each >= 1.
-  std::vector<std::int64_t> learning_rate_milestones;
-  double learning_rate_gamma = 0.1;
+  /// learning_rate, learning_rate_milestones and learning_rate_gamma.
+  learning::MultiStepSchedule learning_rate;
   int checkpoint_every = 50;   ///< steps between writes of last.pt and the loss curve
   int validate_every = 50;     ///< steps between validation passes (0 = never)
   int validation_examples = 40;
@@ -34,14 +32,8 @@ struct TrainOptions {
   bool augment = true;
   double jaw_fraction = 0.5;
   static plugin::ParamSchema schema();
-  /// Reads the keys and validate()s them.
+  /// Reads the keys; throws InputError naming the key for milestones out of order.
   static TrainOptions from(const plugin::Params& params);
-  /// Throws InputError naming the key if the milestones are not strictly ascending (what the
-  /// schema's per-value ranges cannot say).
-  void validate() const;
-  /// The learning rate for optimiser step `step` (0-based: the step about to be taken).
-  /// Depends on the step number alone, so a resumed run takes the rates of an unbroken one.
-  double learningRateAt(std::size_t step) const;
 };
 
 /// Every designated grasp of every object in the scene: the indiscriminate label set.

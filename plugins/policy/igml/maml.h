@@ -58,6 +58,8 @@ class Adam {
   /// One update of `params` (in place, no autograd) with `grads` (same order and shapes).
   void step(std::vector<torch::Tensor>& params, const std::vector<torch::Tensor>& grads);
   std::int64_t steps() const { return t_; }
+  /// The step size of the next updates (a learning-rate schedule sets it before each step).
+  void setLearningRate(double lr) { lr_ = lr; }
   /// State for checkpoints: m and v per parameter, and the step count.
   std::vector<torch::Tensor>& m() { return m_; }
   std::vector<torch::Tensor>& v() { return v_; }

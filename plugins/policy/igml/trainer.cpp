@@ -17,6 +17,7 @@
 #include "fewgrasp/evaluation/task_evaluation.h"
 #include "fewgrasp/learning/checkpoint.h"
 #include "fewgrasp/learning/loss_curve.h"
+#include "fewgrasp/learning/lr_schedule.h"
 #include "fewgrasp/learning/seed.h"
 #include "fewgrasp/learning/tensor.h"
 #include "igml_policy.h"
@@ -73,6 +74,10 @@ plugin::ParamSchema IgmlPolicy::trainingSchema() const {
   s.integer("support_shots", 1, "support images per task in training (k_shot)").range(1, 20);
   s.integer("query_per_task", 4, "query images per task").range(1, 32);
   s.number("meta_lr", 0.0015, "Adam learning rate β of the outer loop").range(0, 1);
+  s.integers("meta_lr_milestones", std::vector<std::int64_t>{},
+             "steps after which meta_lr is multiplied by meta_lr_gamma (ascending; PyTorch's MultiStepLR)")
+      .atLeast(1);
+  s.number("meta_lr_gamma", 0.1, "factor applied to meta_lr at each milestone").range(1e-6, 1.0);
   s.flag("second_order", true, "keep the graph through the inner step (false = first-order MAML)");
   s.flag("learn_inner_lr", false, "learn one inner step size per adapted tensor (Meta-SGD / MAML++), initialised to inner_lr");
   s.number("meta_kappa", 1.0, "meta loss weight of label 0 (κ)").atLeast(0);
@@ -186,7 +191,16 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = c.tensor("inner_rate." + std::to_string(k), init).clone();
     spdlog::info("starting from the weights of {}", init.string());
   }
-  Adam adam(p.get<double>("meta_lr"));
+  learning::MultiStepSchedule meta_lr;
+  meta_lr.base = p.get<double>("meta_lr");
+  meta_lr.milestones = p.get<std::vector<std::int64_t>>("meta_lr_milestones");
+  meta_lr.gamma = p.get<double>("meta_lr_gamma");
+  try {
+    meta_lr.validate("training.meta_lr_milestones");
+  } catch (const InputError& e) {
+    throw InputError(request.config_file.string() + ": " + e.what());
+  }
+  Adam adam(meta_lr.base);
   std::vector<torch::Tensor> params = theta_;
   params.insert(params.end(), rates_.begin(), rates_.end());
   adam.initialise(params);
@@ -306,6 +320,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     }
     auto grads = torch::autograd::grad({loss}, params, {}, false, false, /*allow_unused=*/true);
     clipGradients(grads, grad_clip);
+    adam.setLearningRate(meta_lr.at(step));
     adam.step(params, grads);
     ++step;
     const double tasks = p.get<int>("tasks_per_step");

@@ -1,7 +1,6 @@
 // GR-ConvNet training pieces: indiscriminate labels, the loss, and that Adam steps fit a batch.
 #include <gtest/gtest.h>
 
-#include "fewgrasp/core/error.h"
 #include "grconvnet_policy.h"
 #include "grconvnet_training.h"
 #include "fewgrasp/learning/loss_curve.h"
@@ -44,32 +43,6 @@ TEST(GrConvNetTraining, LabelsAreEveryGraspOfEveryObject) {
   ASSERT_EQ(labels.size(), 3u);
   EXPECT_DOUBLE_EQ(labels[0].x, 35);
   EXPECT_DOUBLE_EQ(labels[2].y, 100);
-}
-
-TEST(GrConvNetTraining, LearningRateDropsAtEachMilestone) {
-  TrainOptions o;
-  o.learning_rate = 1e-3;
-  o.learning_rate_milestones = {100, 150};
-  o.learning_rate_gamma = 0.5;
-  o.validate();
-  EXPECT_DOUBLE_EQ(o.learningRateAt(0), 1e-3);
-  EXPECT_DOUBLE_EQ(o.learningRateAt(99), 1e-3);
-  EXPECT_DOUBLE_EQ(o.learningRateAt(100), 5e-4);
-  EXPECT_DOUBLE_EQ(o.learningRateAt(149), 5e-4);
-  EXPECT_DOUBLE_EQ(o.learningRateAt(150), 2.5e-4);
-  EXPECT_DOUBLE_EQ(o.learningRateAt(100000), 2.5e-4);
-}
-
-TEST(GrConvNetTraining, MilestonesOutOfOrderAreAnInputErrorNamingTheKey) {
-  TrainOptions o;
-  o.learning_rate_milestones = {200, 200};
-  try {
-    o.validate();
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("learning_rate_milestones"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("ascending"), std::string::npos) << e.what();
-  }
 }
 
 TEST(GrConvNetTraining, LossIsZeroOnlyAtTheTargets) {

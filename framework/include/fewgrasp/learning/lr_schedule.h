@@ -1,0 +1,25 @@
+#pragma once
+/// @file Step-decay learning-rate schedule shared by the trainers (PyTorch's MultiStepLR).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fewgrasp::learning {
+
+/// The rate is `base`, multiplied by `gamma` once for every milestone at or below the step.
+/// It depends on the step number alone, so a run resumed from a checkpoint takes the same
+/// rates as an unbroken one.
+struct MultiStepSchedule {
+  double base = 1e-3;
+  std::vector<std::int64_t> milestones;  ///< strictly ascending step numbers, each >= 1
+  double gamma = 0.1;
+
+  /// The rate for optimiser step `step` (0-based: the step about to be taken).
+  double at(std::size_t step) const;
+  /// Throws InputError naming `milestones_key` if the milestones are not strictly ascending
+  /// (what a schema's per-value ranges cannot say).
+  void validate(const std::string& milestones_key) const;
+};
+
+}  // namespace fewgrasp::learning
