@@ -1,5 +1,5 @@
 # Meta-training of the compact IGML-P (learns from positives only during fast adaptation).
-# fewgrasp train examples/training/igml_p_compact.yaml --threads 1     # 30 000 steps: 1 h 22 min on one core (2026-12-16)
+# fewgrasp train examples/training/igml_p_compact.yaml --threads 1     # 40 000 steps: about 1 h 50 min on one core (2026-12-16)
 # Paths are relative to this file. The dataset comes from
 # fewgrasp dataset generate examples/datasets/default.yaml --out build-igml/datasets/default
 seed: 1
@@ -21,11 +21,13 @@ policy:
     adaptive_nu: 0.0
 training:
   dataset: ../../build-igml/datasets/default
-  steps: 30000
+  steps: 40000
   support_shots: 1
   query_per_task: 4
   tasks_per_step: 1
   meta_lr: 0.001
+  meta_lr_milestones: [30000]   # then 1e-4: the last 10 000 steps settle the noisy single-task updates
+  meta_lr_gamma: 0.1
   second_order: true
   learn_inner_lr: true
   meta_kappa: 1.0

@@ -21,11 +21,13 @@ policy:
     adaptive_nu: 0.0
 training:
   dataset: ../../build-igml/datasets/default
-  steps: 30000
+  steps: 40000
   support_shots: 1
   query_per_task: 4
   tasks_per_step: 1
   meta_lr: 0.001
+  meta_lr_milestones: [30000]   # then 1e-4: the last 10 000 steps settle the noisy single-task updates
+  meta_lr_gamma: 0.1
   second_order: true
   learn_inner_lr: true
   meta_kappa: 1.0
