@@ -59,7 +59,7 @@ std::vector<double> axisTicks(double lo, double hi, bool log_scale) {
     if (out.size() >= 2) return out;
     out.clear();  // under a decade and no round value inside: fall back to linear ticks
   }
-  // The smallest 1-2-5 step that gives at most 7 ticks.
+  // The smallest 1-2-5 step of at least a seventh of the range: 3 to 8 ticks.
   const double raw = (hi - lo) / 7.0;
   const double decade = std::pow(10.0, std::floor(std::log10(raw)));
   double step = 10 * decade;

@@ -11,10 +11,10 @@ double MultiStepSchedule::at(std::size_t step) const {
   return rate;
 }
 
-void MultiStepSchedule::validate(const std::string& milestones_key) const {
+void MultiStepSchedule::validate(const std::string& where) const {
   for (std::size_t i = 1; i < milestones.size(); ++i)
     if (milestones[i] <= milestones[i - 1])
-      throw InputError(milestones_key + ": " + std::to_string(milestones[i]) + " follows " +
+      throw InputError(where + ": " + std::to_string(milestones[i]) + " follows " +
                        std::to_string(milestones[i - 1]) + "; expected strictly ascending step numbers");
 }
 

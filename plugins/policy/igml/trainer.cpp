@@ -195,11 +195,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   meta_lr.base = p.get<double>("meta_lr");
   meta_lr.milestones = p.get<std::vector<std::int64_t>>("meta_lr_milestones");
   meta_lr.gamma = p.get<double>("meta_lr_gamma");
-  try {
-    meta_lr.validate("training.meta_lr_milestones");
-  } catch (const InputError& e) {
-    throw InputError(request.config_file.string() + ": " + e.what());
-  }
+  meta_lr.validate(request.config_file.string() + ": training.meta_lr_milestones");
   Adam adam(meta_lr.base);
   std::vector<torch::Tensor> params = theta_;
   params.insert(params.end(), rates_.begin(), rates_.end());

@@ -7,7 +7,7 @@
 namespace fewgrasp::learning {
 
 /// Round tick values inside [lo, hi] for a plot axis, so that labels read 200, 400 rather
-/// than 180.8, 360.6. Linear: multiples of 1, 2 or 5 x 10^k, 3 to 7 of them. Log (lo > 0):
+/// than 180.8, 360.6. Linear: multiples of 1, 2 or 5 x 10^k, 3 to 8 of them. Log (lo > 0):
 /// 1, 2 and 5 x 10^k, or only the powers of ten when those would be more than 8. Empty when
 /// hi <= lo.
 std::vector<double> axisTicks(double lo, double hi, bool log_scale);

@@ -17,9 +17,10 @@ struct MultiStepSchedule {
 
   /// The rate for optimiser step `step` (0-based: the step about to be taken).
   double at(std::size_t step) const;
-  /// Throws InputError naming `milestones_key` if the milestones are not strictly ascending
-  /// (what a schema's per-value ranges cannot say).
-  void validate(const std::string& milestones_key) const;
+  /// Throws InputError starting with `where` (the file and key, e.g. "train.yaml:
+  /// training.meta_lr_milestones") if the milestones are not strictly ascending (what a
+  /// schema's per-value ranges cannot say).
+  void validate(const std::string& where) const;
 };
 
 }  // namespace fewgrasp::learning
