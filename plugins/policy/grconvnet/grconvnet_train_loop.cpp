@@ -53,13 +53,7 @@ learning::NamedTensors adamState(torch::optim::Adam& adam, GrConvNetPolicy& poli
 }  // namespace
 
 TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
-  const TrainOptions o = [&] {
-    try {
-      return TrainOptions::from(request.params);
-    } catch (const InputError& e) {
-      throw InputError(request.config_file.string() + ": " + e.what());
-    }
-  }();
+  const TrainOptions o = TrainOptions::from(request.params, request.config_file.string());
   learning::setTorchThreads(request.threads);
   const auto start = std::chrono::steady_clock::now();
   const dataset::Dataset data = dataset::Dataset::open(o.dataset);
@@ -116,13 +110,7 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       {"dataset", o.dataset.string()}, {"dataset_seed", std::to_string(data.info().seed)},
       {"dataset_name", data.info().name}, {"seed", std::to_string(request.seed)},
       {"split", o.split}, {"batch_size", std::to_string(o.batch_size)},
-      {"learning_rate", fmt(o.learning_rate.base)}};
-  if (!o.learning_rate.milestones.empty()) {
-    std::string m;
-    for (const std::int64_t v : o.learning_rate.milestones) m += (m.empty() ? "" : ",") + std::to_string(v);
-    meta["learning_rate_milestones"] = m;
-    meta["learning_rate_gamma"] = fmt(o.learning_rate.gamma);
-  }
+      {"learning_rate", fmt(o.learning_rate.base)}};  // the schedule is in the config text
   const auto save = [&](const std::filesystem::path& file, bool with_optimiser) {
     meta["step"] = std::to_string(step);
     // Adam's moments travel in last.pt so that resume continues the optimiser; final.pt is

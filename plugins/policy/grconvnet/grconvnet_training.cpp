@@ -14,11 +14,7 @@ plugin::ParamSchema TrainOptions::schema() {
   s.text("split", std::string("train"), "split whose tasks' training examples are used (validation: held_out)");
   s.integer("steps", 2000, "optimiser steps (batches) in total").range(1, 10000000);
   s.integer("batch_size", 8, "images per batch (the authors' value: 8)").range(1, 256);
-  s.number("learning_rate", 1e-3, "Adam learning rate").range(1e-7, 1.0);
-  s.integers("learning_rate_milestones", std::vector<std::int64_t>{},
-             "steps after which the learning rate is multiplied by learning_rate_gamma (ascending)")
-      .atLeast(1);
-  s.number("learning_rate_gamma", 0.1, "factor applied to the learning rate at each milestone").range(1e-6, 1.0);
+  learning::MultiStepSchedule::declare(s, "learning_rate", 1e-3, 1e-7, "Adam learning rate");
   s.integer("checkpoint_every", 50, "steps between writes of last.pt and the loss curve").range(1, 1000000);
   s.integer("validate_every", 50, "steps between validation passes (0 = never)").range(0, 1000000);
   s.integer("validation_examples", 40, "held-out examples judged at each validation").range(1, 100000);
@@ -28,16 +24,13 @@ plugin::ParamSchema TrainOptions::schema() {
   return s;
 }
 
-TrainOptions TrainOptions::from(const plugin::Params& p) {
+TrainOptions TrainOptions::from(const plugin::Params& p, const std::string& config_file) {
   TrainOptions o;
   o.dataset = p.path("dataset");
   o.split = p.get<std::string>("split");
   o.steps = p.get<int>("steps");
   o.batch_size = p.get<int>("batch_size");
-  o.learning_rate.base = p.get<double>("learning_rate");
-  o.learning_rate.milestones = p.get<std::vector<std::int64_t>>("learning_rate_milestones");
-  o.learning_rate.gamma = p.get<double>("learning_rate_gamma");
-  o.learning_rate.validate("training.learning_rate_milestones");
+  o.learning_rate = learning::MultiStepSchedule::read(p, "learning_rate", config_file);
   o.checkpoint_every = p.get<int>("checkpoint_every");
   o.validate_every = p.get<int>("validate_every");
   o.validation_examples = p.get<int>("validation_examples");

@@ -32,8 +32,8 @@ struct TrainOptions {
   bool augment = true;
   double jaw_fraction = 0.5;
   static plugin::ParamSchema schema();
-  /// Reads the keys; throws InputError naming the key for milestones out of order.
-  static TrainOptions from(const plugin::Params& params);
+  /// Reads the keys; throws InputError naming `config_file` and the key for milestones out of order.
+  static TrainOptions from(const plugin::Params& params, const std::string& config_file);
 };
 
 /// Every designated grasp of every object in the scene: the indiscriminate label set.

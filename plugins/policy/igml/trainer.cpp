@@ -73,11 +73,7 @@ plugin::ParamSchema IgmlPolicy::trainingSchema() const {
   s.integer("tasks_per_step", 1, "tasks per meta-batch").range(1, 64);
   s.integer("support_shots", 1, "support images per task in training (k_shot)").range(1, 20);
   s.integer("query_per_task", 4, "query images per task").range(1, 32);
-  s.number("meta_lr", 0.0015, "Adam learning rate β of the outer loop").range(0, 1);
-  s.integers("meta_lr_milestones", std::vector<std::int64_t>{},
-             "steps after which meta_lr is multiplied by meta_lr_gamma (ascending; PyTorch's MultiStepLR)")
-      .atLeast(1);
-  s.number("meta_lr_gamma", 0.1, "factor applied to meta_lr at each milestone").range(1e-6, 1.0);
+  learning::MultiStepSchedule::declare(s, "meta_lr", 0.0015, 0.0, "Adam learning rate β of the outer loop");
   s.flag("second_order", true, "keep the graph through the inner step (false = first-order MAML)");
   s.flag("learn_inner_lr", false, "learn one inner step size per adapted tensor (Meta-SGD / MAML++), initialised to inner_lr");
   s.number("meta_kappa", 1.0, "meta loss weight of label 0 (κ)").atLeast(0);
@@ -191,11 +187,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = c.tensor("inner_rate." + std::to_string(k), init).clone();
     spdlog::info("starting from the weights of {}", init.string());
   }
-  learning::MultiStepSchedule meta_lr;
-  meta_lr.base = p.get<double>("meta_lr");
-  meta_lr.milestones = p.get<std::vector<std::int64_t>>("meta_lr_milestones");
-  meta_lr.gamma = p.get<double>("meta_lr_gamma");
-  meta_lr.validate(request.config_file.string() + ": training.meta_lr_milestones");
+  const auto meta_lr = learning::MultiStepSchedule::read(p, "meta_lr", request.config_file.string());
   Adam adam(meta_lr.base);
   std::vector<torch::Tensor> params = theta_;
   params.insert(params.end(), rates_.begin(), rates_.end());

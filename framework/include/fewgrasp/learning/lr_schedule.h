@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "fewgrasp/plugin/params.h"
+
 namespace fewgrasp::learning {
 
 /// The rate is `base`, multiplied by `gamma` once for every milestone at or below the step.
@@ -21,6 +23,13 @@ struct MultiStepSchedule {
   /// training.meta_lr_milestones") if the milestones are not strictly ascending (what a
   /// schema's per-value ranges cannot say).
   void validate(const std::string& where) const;
+
+  /// Declares the keys `name` (the base rate, in [min_rate, 1]), `name`_milestones and
+  /// `name`_gamma, so that every trainer spells its schedule the same way.
+  static void declare(plugin::ParamSchema& schema, const std::string& name, double default_rate,
+                      double min_rate, const std::string& doc);
+  /// Reads the keys declare() made and validate()s them, `where` naming the file.
+  static MultiStepSchedule read(const plugin::Params& params, const std::string& name, const std::string& where);
 };
 
 }  // namespace fewgrasp::learning
