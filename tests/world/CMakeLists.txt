@@ -1,2 +1,2 @@
 fewgrasp_add_test(test_world SOURCES
-  families_test.cpp renderer_test.cpp arrangement_test.cpp task_plan_test.cpp environment_test.cpp)
+  families_test.cpp labels_test.cpp renderer_test.cpp arrangement_test.cpp task_plan_test.cpp environment_test.cpp)

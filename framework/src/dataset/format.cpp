@@ -289,6 +289,7 @@ std::string objectsYaml(const world::Catalogue& catalogue) {
       o << "      - {part: " << d.part << ", x_m: " << num(d.position.x(), 4) << ", y_m: " << num(d.position.y(), 4)
         << ", closing_deg: " << num(d.closing_angle_rad * 180 / M_PI, 2) << ", width_m: " << num(d.width_m, 4)
         << ", any_angle: " << (d.any_angle ? "true" : "false");
+      if (d.symmetry_order > 1) o << ", symmetry_order: " << d.symmetry_order;
       if (d.second_point) o << ", p2_m: [" << num(d.second_point->x(), 4) << ", " << num(d.second_point->y(), 4) << "]";
       o << ", why: \"" << d.why << "\"}\n";
     }

@@ -271,6 +271,7 @@ ObjectModel box(const std::string& id, Rng& rng) {
   m.points.push_back(point("wall_far", {0, W / 2 - t / 2}, M_PI / 2, t + 0.022,
                            "pinch the middle of a long wall; the inside (p2) is where things go",
                            V2(0, 0)));
+  m.points.back().symmetry_order = 2;  // the near wall is the same wall turned half round
   return finish(m);
 }
 
@@ -297,6 +298,7 @@ ObjectModel holeBlock(const std::string& id, Rng& rng) {
   m.parts.push_back(part("side_far", rect(-r, r, r, h), ProfileKind::Prism, 0, H, 700, 0.6, false, a));
   m.points.push_back(point("side_left", {-(h + r) / 2, 0}, M_PI / 2, S + 0.012,
                            "across the block beside the hole; p2 is the hole", V2(0, 0)));
+  m.points.back().symmetry_order = 4;  // a square block round a square hole: each side is the same
   return finish(m);
 }
 

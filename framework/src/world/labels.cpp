@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "fewgrasp/core/error.h"
 
 namespace fewgrasp::world {
@@ -28,33 +30,48 @@ std::vector<ImageGrasp> pointGrasps(const Scene& scene, std::size_t index, int p
     throw UsageError("pointGrasps: object '" + m.id + "' has " + std::to_string(m.points.size()) +
                      " designated points; asked for " + std::to_string(point));
   const DesignatedPoint& dp = m.points[std::size_t(point)];
-  const Part& part = m.parts[std::size_t(m.partIndex(dp.part))];
-  const double top = part.topAt(dp.position).value_or(part.profile.bottom_m + part.profile.height_m);
-  const Eigen::Vector3d P = o.pose.toRobot(dp.position, top);
-  const Eigen::Vector2d px = camera.robotToPixel(P);
-  const Eigen::Vector2d dir = o.pose.direction(dp.closing_angle_rad);
-  const Eigen::Vector2d px2 = camera.robotToPixel(P + 0.01 * Eigen::Vector3d(dir.x(), dir.y(), 0));
-  const double objectAngle = wrapGraspAngleDeg(std::atan2(-(px2.y() - px.y()), px2.x() - px.x()) * 180.0 / M_PI);
-
-  ImageGrasp g;
-  g.grasp.x = px.x();
-  g.grasp.y = px.y();
-  g.grasp.width_px = camera.metresToPixels(dp.width_m, camera.depthOf(P));
-  g.grasp.score = 1.0;
-  g.part = dp.part;
-  g.point = point;
-  if (dp.second_point) {
-    const double top2 = topOfObject(m, *dp.second_point);
-    g.second_point_px = camera.robotToPixel(o.pose.toRobot(*dp.second_point, top2));
-  }
   std::vector<ImageGrasp> out;
-  if (!dp.any_angle) {
-    g.grasp.angle_deg = objectAngle;
-    out.push_back(g);
-  } else {
-    for (int i = 0; i < 6; ++i) {
-      g.grasp.angle_deg = wrapGraspAngleDeg(kAnyAngleDemoDeg + 30.0 * i);
+  for (int turn = 0; turn < dp.symmetry_order; ++turn) {
+    // Turn k of a symmetric object: the point, its closing direction and p2 turned by
+    // k * 360/n about the object origin. Turn 0 is the point as designated and comes first,
+    // because callers take the first grasp as the one a person demonstrates.
+    const Eigen::Rotation2Dd R(2 * M_PI * turn / dp.symmetry_order);
+    const Eigen::Vector2d position = R * dp.position;
+    std::string part_name = dp.part;
+    double top = 0;
+    if (turn == 0) {
+      const Part& part = m.parts[std::size_t(m.partIndex(dp.part))];
+      top = part.topAt(dp.position).value_or(part.profile.bottom_m + part.profile.height_m);
+    } else {
+      for (const Part& p : m.parts)
+        if (auto t = p.topAt(position); t && *t >= top) top = *t, part_name = p.name;
+    }
+    const Eigen::Vector3d P = o.pose.toRobot(position, top);
+    const Eigen::Vector2d px = camera.robotToPixel(P);
+    const Eigen::Vector2d dir = o.pose.direction(dp.closing_angle_rad + R.angle());
+    const Eigen::Vector2d px2 = camera.robotToPixel(P + 0.01 * Eigen::Vector3d(dir.x(), dir.y(), 0));
+    const double objectAngle = wrapGraspAngleDeg(std::atan2(-(px2.y() - px.y()), px2.x() - px.x()) * 180.0 / M_PI);
+
+    ImageGrasp g;
+    g.grasp.x = px.x();
+    g.grasp.y = px.y();
+    g.grasp.width_px = camera.metresToPixels(dp.width_m, camera.depthOf(P));
+    g.grasp.score = 1.0;
+    g.part = part_name;
+    g.point = point;
+    g.turn = turn;
+    if (dp.second_point) {
+      const Eigen::Vector2d q = R * *dp.second_point;
+      g.second_point_px = camera.robotToPixel(o.pose.toRobot(q, topOfObject(m, q)));
+    }
+    if (!dp.any_angle) {
+      g.grasp.angle_deg = objectAngle;
       out.push_back(g);
+    } else {
+      for (int i = 0; i < 6; ++i) {
+        g.grasp.angle_deg = wrapGraspAngleDeg(kAnyAngleDemoDeg + 30.0 * i);
+        out.push_back(g);
+      }
     }
   }
   return out;

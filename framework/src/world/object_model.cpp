@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>
+
 #include "fewgrasp/core/error.h"
 
 namespace fewgrasp::world {
@@ -182,6 +184,17 @@ void ObjectModel::validate() const {
     if (!parts[pi].topAt(d.position))
       throw UsageError("object '" + id + "': point " + std::to_string(i) + " lies off part '" + d.part + "'");
     if (!(d.width_m > 0)) throw UsageError("object '" + id + "': point " + std::to_string(i) + " has width <= 0");
+    if (d.symmetry_order < 1 || d.symmetry_order > 8)
+      throw UsageError("object '" + id + "': point " + std::to_string(i) + " has symmetry_order " +
+                       std::to_string(d.symmetry_order) + "; expected 1 to 8");
+    for (int k = 1; k < d.symmetry_order; ++k) {
+      const Eigen::Vector2d q = Eigen::Rotation2Dd(2 * M_PI * k / d.symmetry_order) * d.position;
+      bool on = false;
+      for (const auto& p : parts) on = on || p.topAt(q).has_value();
+      if (!on)
+        throw UsageError("object '" + id + "': point " + std::to_string(i) + " turned by " +
+                         std::to_string(360 * k / d.symmetry_order) + " degrees lies off the object");
+    }
   }
 }
 

@@ -67,6 +67,9 @@ std::vector<ObjectTruth> SyntheticEnvironment::objectTruth() const {
 
 std::vector<TargetTruth> SyntheticEnvironment::truth() const {
   const RenderResult r = renderer_->render(scene_);
+  // labelScene's target grasps: the task point's grasps, with the turned copies of a
+  // symmetric point only where the picture shows them.
+  const std::vector<ObjectTruth> objects = labelScene(scene_, r, renderer_->camera(), task().target_ids, task().target_points);
   std::vector<TargetTruth> out;
   for (int b = 0; b < 2; ++b) {
     const int idx = targetIndex(b);
@@ -74,8 +77,7 @@ std::vector<TargetTruth> SyntheticEnvironment::truth() const {
     TargetTruth t;
     t.branch = b;
     t.object_id = task().target_ids[std::size_t(b)];
-    for (const auto& g : pointGrasps(scene_, std::size_t(idx), task().target_points[std::size_t(b)], renderer_->camera()))
-      t.grasps.push_back(g.grasp);
+    for (const auto& g : objects[std::size_t(idx)].target_grasps) t.grasps.push_back(g.grasp);
     t.mask = r.instances == idx + 1;
     out.push_back(std::move(t));
   }

@@ -1,6 +1,7 @@
 #include "fewgrasp/world/task_plan.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -9,6 +10,13 @@
 #include "fewgrasp/core/error.h"
 
 namespace fewgrasp::world {
+namespace {
+
+// A target's demonstrated grasp must lie this far inside the image (and the turned copies of
+// a symmetric point too), so that a grasp centred on it has pixels around it.
+constexpr int kLabelBorderPx = 4;
+
+}  // namespace
 
 std::string toString(ExampleRole r) {
   switch (r) {
@@ -135,12 +143,26 @@ std::vector<ObjectTruth> labelScene(const Scene& scene, const RenderResult& rend
     auto inside = [&](const Eigen::Vector2d& p) {
       return size.width <= 0 || (p.x() >= 0 && p.y() >= 0 && p.x() <= size.width - 1 && p.y() <= size.height - 1);
     };
+    // A symmetric object's turned copies of a point (turn > 0) are labels only where the
+    // picture shows them: on this object, clear of the image border, not under another
+    // object. (The arrangement keeps the designated turn of a target clear; the other turns
+    // it does not look at.)
+    auto shown = [&](const ImageGrasp& g) {
+      if (g.turn == 0 || render.instances.empty()) return true;
+      const int u = int(std::lround(g.grasp.x)), v = int(std::lround(g.grasp.y));
+      return u >= kLabelBorderPx && v >= kLabelBorderPx && u < size.width - kLabelBorderPx &&
+             v < size.height - kLabelBorderPx && render.instances.at<std::uint8_t>(v, u) == i + 1;
+    };
     for (ImageGrasp& g : objectGrasps(scene, i, camera)) {
-      if (!inside({g.grasp.x, g.grasp.y})) continue;
+      if (!inside({g.grasp.x, g.grasp.y}) || !shown(g)) continue;
       if (g.second_point_px && !inside(*g.second_point_px)) g.second_point_px.reset();
       t.grasps.push_back(std::move(g));
     }
-    if (t.branch >= 0) t.target_grasps = pointGrasps(scene, i, target_points[t.branch], camera);
+    if (t.branch >= 0)
+      for (ImageGrasp& g : pointGrasps(scene, i, target_points[t.branch], camera)) {
+        if (g.turn > 0 && (!shown(g) || (g.second_point_px && !inside(*g.second_point_px)))) continue;
+        t.target_grasps.push_back(std::move(g));
+      }
     if (i < render.visibility.size()) t.visible_fraction = render.visibility[i].fraction();
     out.push_back(std::move(t));
   }
@@ -164,7 +186,8 @@ std::string targetProblem(const RenderedExample& ex, double min_visible) {
       return o.object_id + " shows " + std::to_string(o.visible_fraction) + " of itself";
     for (const auto& g : o.target_grasps) {
       const int u = int(std::lround(g.grasp.x)), v = int(std::lround(g.grasp.y));
-      if (u < 4 || v < 4 || u >= size.width - 4 || v >= size.height - 4) return o.object_id + " grasp outside the image";
+      if (u < kLabelBorderPx || v < kLabelBorderPx || u >= size.width - kLabelBorderPx || v >= size.height - kLabelBorderPx)
+        return o.object_id + " grasp outside the image";
       if (ex.render.instances.at<std::uint8_t>(v, u) != o.scene_index + 1) return o.object_id + " grasp pixel shows another object";
       if (g.second_point_px) {
         const auto& p2 = *g.second_point_px;

@@ -15,6 +15,7 @@ struct ImageGrasp {
   PlanarGrasp grasp;           ///< image convention (angle = closing direction in [0, 180))
   std::string part;
   int point = 0;               ///< index into ObjectModel::points
+  int turn = 0;                ///< which turn of a symmetric point (0: as designated; see DesignatedPoint::symmetry_order)
   std::optional<Eigen::Vector2d> second_point_px;
 };
 
@@ -22,7 +23,8 @@ struct ImageGrasp {
 inline constexpr double kAnyAngleDemoDeg = 90.0;
 
 /// The grasps of designated point `point` of scene object `index`: one for an oriented
-/// point; for an any-angle point six (every 30 degrees), the first at kAnyAngleDemoDeg.
+/// point; for an any-angle point six (every 30 degrees), the first at kAnyAngleDemoDeg; and
+/// that for each of the point's symmetry_order turns, the designated one (turn 0) first.
 /// The grasp centre is the point on the part's top surface; width is the point's opening
 /// converted to pixels at that depth. Throws UsageError for bad indices.
 std::vector<ImageGrasp> pointGrasps(const Scene& scene, std::size_t index, int point,

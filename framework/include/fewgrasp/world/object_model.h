@@ -73,6 +73,10 @@ struct DesignatedPoint {
   double width_m = 0.04;              ///< gripper opening for this grasp
   /// The part is round here: every closing angle is as good (a ball, a cork).
   bool any_angle = false;
+  /// The object looks the same turned by 360°/n about its origin (2 for the box, 4 for the
+  /// square hole block), so this grasp turned with it is just as good and no picture can tell
+  /// the turns apart: the labels hold all n of them (see pointGrasps). 1: no such symmetry.
+  int symmetry_order = 1;
   /// A second point p2 for pose-relevant (two-point) tasks, e.g. the bottle's head.
   std::optional<Eigen::Vector2d> second_point;
   std::string why;                    ///< one line: why here ("the feathers are fragile")

@@ -1,0 +1,128 @@
+// Labels of symmetric objects: every turn of a symmetric point is a label, the designated
+// turn first, and a turned copy the picture does not show is dropped.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/world/arrangement.h"
+#include "fewgrasp/world/families.h"
+#include "fewgrasp/world/labels.h"
+#include "fewgrasp/world/renderer.h"
+#include "fewgrasp/world/task_plan.h"
+#include "fewgrasp/world/world_config.h"
+
+using namespace fewgrasp;
+using namespace fewgrasp::world;
+
+namespace {
+
+const WorldConfig& config() {
+  static const WorldConfig c = WorldConfig::load(std::string(FEWGRASP_SOURCE_DIR) + "/examples/datasets/tiny.yaml");
+  return c;
+}
+
+// One object of `family_name`, alone on the table where the camera sees it.
+Scene lone(const std::string& family_name, std::uint64_t seed) {
+  Rng rng(seed);
+  ArrangementRequest req;
+  req.targets = {std::make_shared<const ObjectModel>(family(family_name).build(family_name + "_x", rng))};
+  req.target_points = {0};
+  req.distractors = 0;
+  const Arrangement a = arrange(req, config().arrangement, config().camera, rng);
+  EXPECT_EQ(a.status, ArrangementStatus::Placed);
+  return a.scene;
+}
+
+// Grasp-angle difference folded into [0, 90] degrees (angles are modulo 180).
+double angleGap(double a, double b) {
+  const double d = std::fmod(std::fabs(a - b), 180.0);
+  return std::min(d, 180.0 - d);
+}
+
+}  // namespace
+
+TEST(Families, BoxAndHoleBlockAreSymmetricTheOthersAreNot) {
+  for (const auto& f : families()) {
+    Rng rng(5);
+    const ObjectModel m = f.build(f.name + "_x", rng);
+    const int expected = f.name == "box" ? 2 : f.name == "hole_block" ? 4 : 1;
+    for (const auto& dp : m.points) EXPECT_EQ(dp.symmetry_order, expected) << f.name;
+  }
+}
+
+TEST(Families, ASymmetricObjectCoversTheSamePlacesWhenTurned) {
+  // The symmetry is real: a point lies on the object exactly when it does turned by 360/n.
+  for (const std::string name : {"box", "hole_block"})
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {
+      Rng rng(seed);
+      const ObjectModel m = family(name).build(name + "_x", rng);
+      const int n = m.points[0].symmetry_order;
+      const Eigen::Rotation2Dd R(2 * M_PI / n);
+      int mismatches = 0, on = 0;
+      for (double x = -0.09; x <= 0.09; x += 0.0013)
+        for (double y = -0.09; y <= 0.09; y += 0.0013) {
+          const Eigen::Vector2d p(x, y);
+          double top = -1, turned = -1;
+          for (const auto& part : m.parts) {
+            if (auto t = part.topAt(p)) top = std::max(top, *t);
+            if (auto t = part.topAt(R * p)) turned = std::max(turned, *t);
+          }
+          on += top >= 0;
+          mismatches += std::fabs(top - turned) > 1e-6;
+        }
+      EXPECT_GT(on, 500) << name;
+      EXPECT_LE(mismatches, on / 200) << name << " seed " << seed << ": not the same turned";
+    }
+}
+
+TEST(ObjectModel, ValidateRejectsASymmetryOrderThatTurnsThePointOffTheObject) {
+  Rng rng(1);
+  ObjectModel m = family("hammer").build("hammer_x", rng);
+  m.points[0].symmetry_order = 4;  // the handle point turned a quarter round lands beside the handle
+  EXPECT_THROW(m.validate(), UsageError);
+  m.points[0].symmetry_order = 0;
+  EXPECT_THROW(m.validate(), UsageError);
+}
+
+TEST(PointGrasps, EveryTurnOfASymmetricPointIsLabelledTheDesignatedOneFirst) {
+  const Scene scene = lone("hole_block", 3);
+  const auto grasps = pointGrasps(scene, 0, 0, config().camera);
+  ASSERT_EQ(grasps.size(), 4u);
+  const Eigen::Vector2d centre = config().camera.robotToPixel(scene.objects[0].pose.toRobot({0, 0}, 0.03));
+  const double r0 = std::hypot(grasps[0].grasp.x - centre.x(), grasps[0].grasp.y - centre.y());
+  for (int k = 0; k < 4; ++k) {
+    const auto& g = grasps[std::size_t(k)];
+    EXPECT_EQ(g.turn, k);
+    EXPECT_NEAR(g.grasp.width_px, grasps[0].grasp.width_px, 2.0);
+    // A quarter turn turns the closing direction by 90 degrees, and the centre about the block's.
+    EXPECT_NEAR(angleGap(g.grasp.angle_deg, grasps[0].grasp.angle_deg + 90.0 * k), 0.0, 2.0) << k;
+    EXPECT_NEAR(std::hypot(g.grasp.x - centre.x(), g.grasp.y - centre.y()), r0, 2.0) << k;
+    if (k > 0) EXPECT_GT(std::hypot(g.grasp.x - grasps[0].grasp.x, g.grasp.y - grasps[0].grasp.y), r0) << k;
+  }
+  // An object without symmetry keeps one grasp per oriented point.
+  EXPECT_EQ(pointGrasps(lone("hammer", 3), 0, 0, config().camera).size(), 1u);
+}
+
+TEST(LabelScene, DropsATurnedCopyThePictureDoesNotShowButKeepsTheDesignatedTurn) {
+  const Scene scene = lone("box", 4);
+  const Renderer renderer(config().camera);
+  RenderResult r = renderer.render(scene);
+  const std::array<std::string, 2> ids{scene.objects[0].model->id, "none"};
+  auto labels = labelScene(scene, r, config().camera, ids, {0, 0});
+  ASSERT_EQ(labels.size(), 1u);
+  ASSERT_EQ(labels[0].target_grasps.size(), 2u) << "both walls of an unoccluded box";
+  EXPECT_EQ(labels[0].grasps.size(), 2u);
+  // Something covers the near wall (turn 1) in the picture: it is no longer a label; the
+  // demonstrated far wall stays.
+  const PlanarGrasp hidden = labels[0].target_grasps[1].grasp;
+  cv::circle(r.instances, cv::Point(int(std::lround(hidden.x)), int(std::lround(hidden.y))), 6, cv::Scalar(7), cv::FILLED);
+  labels = labelScene(scene, r, config().camera, ids, {0, 0});
+  ASSERT_EQ(labels[0].target_grasps.size(), 1u);
+  EXPECT_EQ(labels[0].target_grasps[0].turn, 0);
+  ASSERT_EQ(labels[0].grasps.size(), 1u);
+  EXPECT_EQ(labels[0].grasps[0].turn, 0);
+}
