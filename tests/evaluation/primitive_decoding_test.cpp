@@ -43,3 +43,26 @@ TEST(PrimitiveDecoding, BestGraspReadsBinAndWidthClassAtTheArgmax) {
 TEST(PrimitiveDecoding, UnknownBranchIsMisuse) {
   EXPECT_THROW(bestPrimitiveGrasp(maps(0), 1), UsageError);
 }
+
+TEST(PrimitiveDecoding, SeparatedBranchesGiveTheContestedCellToTheBetterScoreAndMoveTheOther) {
+  GraspMaps m = maps(0.0f);
+  m.branches.push_back(m.branches[0]);
+  for (auto& c : m.branches[1]) c = c.clone();
+  // Both branches peak on cell (10, 10); o2 more strongly. o1 has a weaker peak at (10, 20).
+  m.branches[0][0].at<float>(10, 10) = 0.8f, m.branches[0][6].at<float>(10, 10) = 0.8f;
+  m.branches[0][1].at<float>(10, 20) = 0.5f, m.branches[0][7].at<float>(10, 20) = 0.5f;
+  m.branches[1][2].at<float>(10, 11) = 0.9f, m.branches[1][8].at<float>(10, 11) = 0.9f;
+  const auto independent = separatedBestPrimitiveGrasps(m, 0.0);
+  ASSERT_EQ(independent.size(), 2u);
+  EXPECT_DOUBLE_EQ(independent[0].x, 10.5 * 16) << "0 = independent argmax per branch";
+  const auto separated = separatedBestPrimitiveGrasps(m, 4.0);
+  ASSERT_EQ(separated.size(), 2u);
+  EXPECT_DOUBLE_EQ(separated[1].x, 11.5 * 16) << "o2 scores higher on the contested object and keeps it";
+  EXPECT_DOUBLE_EQ(separated[0].x, 20.5 * 16) << "o1 takes its best cell 4 cells away";
+  EXPECT_DOUBLE_EQ(separated[0].angle_deg, 30.0);
+  EXPECT_NEAR(separated[0].score, 0.5, 1e-6);
+  // Peaks already far apart are left alone.
+  const auto far = separatedBestPrimitiveGrasps(m, 0.5);
+  EXPECT_DOUBLE_EQ(far[0].x, 10.5 * 16);
+  EXPECT_THROW(separatedBestPrimitiveGrasps(m, -1.0), UsageError);
+}

@@ -146,6 +146,16 @@ TEST(ObjectModel, ValidateRejectsAPointOffItsPart) {
   EXPECT_THROW(m.validate(), UsageError);
 }
 
+TEST(ObjectModel, ExtentIsTheBoundingBoxOfEveryPart) {
+  ObjectModel m{"t", "test", {}, {}};
+  Part a, b;
+  a.outline = {{-0.10, -0.02}, {0.05, -0.02}, {0.05, 0.02}, {-0.10, 0.02}};
+  b.outline = {{0.05, -0.05}, {0.20, -0.05}, {0.20, 0.03}};
+  m.parts = {a, b};
+  EXPECT_TRUE(m.extentSize().isApprox(Eigen::Vector2d(0.30, 0.08)));
+  EXPECT_TRUE(m.extentCentre().isApprox(Eigen::Vector2d(0.05, -0.01)));
+}
+
 TEST(Part, DomeTopIsHighestAtTheCentreAndZeroAtTheRim) {
   Part p;
   for (int i = 0; i < 32; ++i) p.outline.emplace_back(0.03 * std::cos(i * M_PI / 16), 0.03 * std::sin(i * M_PI / 16));

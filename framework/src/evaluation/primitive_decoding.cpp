@@ -61,6 +61,55 @@ PlanarGrasp bestPrimitiveGrasp(const GraspMaps& maps, int branch) {
   return primitiveGraspAt(maps, branch, br, bc);
 }
 
+std::vector<PlanarGrasp> separatedBestPrimitiveGrasps(const GraspMaps& maps, double min_separation_cells) {
+  if (!(min_separation_cells >= 0))
+    throw UsageError("grasp-primitive decoding: min_separation_cells = " + std::to_string(min_separation_cells) +
+                     "; expected a value >= 0");
+  const int branches = int(maps.branches.size());
+  std::vector<cv::Mat> conf;
+  for (int b = 0; b < branches; ++b) conf.push_back(primitiveConfidence(maps, b));
+  struct Cell { float v = 0; int r = -1, c = -1; };
+  // Best cell of branch b at least min_separation_cells from every cell in `kept` (ties:
+  // first in row-major order, as bestPrimitiveGrasp).
+  const auto best = [&](int b, const std::vector<Cell>& kept) {
+    Cell out;
+    for (int r = 0; r < conf[b].rows; ++r)
+      for (int c = 0; c < conf[b].cols; ++c) {
+        const float v = conf[b].at<float>(r, c);
+        if (out.r >= 0 && v <= out.v) continue;
+        bool far = true;
+        for (const Cell& k : kept) far = far && std::hypot(double(r - k.r), double(c - k.c)) >= min_separation_cells;
+        if (far) out = {v, r, c};
+      }
+    return out;
+  };
+  std::vector<Cell> chosen(static_cast<std::size_t>(branches)), kept;
+  std::vector<bool> settled(std::size_t(branches), false);
+  for (int round = 0; round < branches; ++round) {
+    // Of the branches not yet settled, the one whose best remaining cell scores highest
+    // takes it; the others look again away from it.
+    int pick = -1;
+    Cell pick_cell;
+    for (int b = 0; b < branches; ++b) {
+      if (settled[std::size_t(b)]) continue;
+      const Cell c = best(b, kept);
+      if (c.r < 0) continue;  // the separation leaves this branch no cell
+      if (pick < 0 || c.v > pick_cell.v) { pick = b; pick_cell = c; }
+    }
+    if (pick < 0) break;
+    settled[std::size_t(pick)] = true;
+    chosen[std::size_t(pick)] = pick_cell;
+    kept.push_back(pick_cell);
+  }
+  std::vector<PlanarGrasp> out;
+  for (int b = 0; b < branches; ++b) {
+    const Cell& c = chosen[std::size_t(b)];
+    // A branch left without a cell (a separation wider than the map) keeps its own argmax.
+    out.push_back(c.r >= 0 ? primitiveGraspAt(maps, b, c.r, c.c) : bestPrimitiveGrasp(maps, b));
+  }
+  return out;
+}
+
 std::vector<PlanarGrasp> primitivePeaks(const GraspMaps& maps, int branch, double threshold,
                                         double min_distance_cells, int max_count) {
   const cv::Mat conf = primitiveConfidence(maps, branch);

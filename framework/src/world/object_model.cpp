@@ -146,14 +146,30 @@ double ObjectModel::radius() const {
   return r;
 }
 
-Eigen::Vector2d ObjectModel::extentCentre() const {
+namespace {
+
+// Corners (lowest, highest) of the bounding box of every outline; zeros without parts.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> outlineBounds(const std::vector<Part>& parts) {
+  if (parts.empty()) return {Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0)};
   Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
   for (const auto& p : parts)
     for (const auto& v : p.outline) {
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }
-  return parts.empty() ? Eigen::Vector2d(0, 0) : Eigen::Vector2d((lo + hi) / 2);
+  return {lo, hi};
+}
+
+}  // namespace
+
+Eigen::Vector2d ObjectModel::extentCentre() const {
+  const auto [lo, hi] = outlineBounds(parts);
+  return (lo + hi) / 2;
+}
+
+Eigen::Vector2d ObjectModel::extentSize() const {
+  const auto [lo, hi] = outlineBounds(parts);
+  return hi - lo;
 }
 
 double ObjectModel::extentRadius() const {

@@ -34,6 +34,13 @@ plugin::ParamSchema SingleDecoder::schema() {
   s.number("threshold", 0.0, "minimum confidence score S to return a grasp (the paper picks at 0.8; 0 = always the best)").range(0, 1);
   s.integer("max_instances", 1, "grasps per branch: 1 = the argmax; more = confidence peaks, best first").range(1, 100);
   s.number("min_distance_cells", 3.0, "non-maximum suppression: minimum distance between two peaks, in map cells").atLeast(0);
+  // Not in the paper, whose branches are decoded independently (0 here): o1 and o2 are two
+  // different objects, yet most failures of the shipped IGML models were both branches on the
+  // same one (docs/RESULTS.md). 3, 4 and 5 cells gave the same Table I; 7 a little less.
+  s.number("branch_separation_cells", 4.0,
+           "with one grasp per branch, o1 and o2 are different objects: a branch whose best cell lies closer than "
+           "this to a better-scoring branch's takes its best cell this far away (0 = branches independent, as in "
+           "the paper)").atLeast(0);
   s.number("depth_search_px", 6.0, "where the depth image has no reading at a grasp, use the nearest one within this radius").atLeast(0);
   return s;
 }
@@ -42,16 +49,25 @@ SingleDecoder::SingleDecoder(const plugin::Params& p)
     : threshold_(p.get<double>("threshold")),
       max_instances_(p.get<int>("max_instances")),
       min_distance_cells_(p.get<double>("min_distance_cells")),
+      branch_separation_cells_(p.get<double>("branch_separation_cells")),
       depth_search_px_(p.get<double>("depth_search_px")) {}
 
 std::vector<DecodedGrasp> SingleDecoder::decode(const GraspMaps& maps, const RgbdImage& image) const {
   if (maps.encoding != MapEncoding::GraspPrimitives)
     throw UsageError("single decoder: it reads grasp-primitive maps (IGML); these maps are quality/angle/width maps");
   std::vector<DecodedGrasp> out;
+  std::vector<PlanarGrasp> best;  // one per branch, when max_instances is 1
+  if (max_instances_ == 1) {
+    if (branch_separation_cells_ > 0) {
+      best = evaluation::separatedBestPrimitiveGrasps(maps, branch_separation_cells_);
+    } else {
+      for (int b = 0; b < int(maps.branches.size()); ++b) best.push_back(evaluation::bestPrimitiveGrasp(maps, b));
+    }
+  }
   for (int b = 0; b < int(maps.branches.size()); ++b) {
     std::vector<PlanarGrasp> grasps;
     if (max_instances_ == 1) {
-      const PlanarGrasp g = evaluation::bestPrimitiveGrasp(maps, b);
+      const PlanarGrasp& g = best[std::size_t(b)];
       if (g.score >= threshold_) grasps.push_back(g);
     } else {
       grasps = evaluation::primitivePeaks(maps, b, threshold_, min_distance_cells_, max_instances_);

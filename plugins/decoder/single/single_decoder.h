@@ -18,6 +18,7 @@ class SingleDecoder : public Decoder {
   double threshold_;
   int max_instances_;
   double min_distance_cells_;
+  double branch_separation_cells_;
   double depth_search_px_;
 };
 

@@ -25,6 +25,13 @@ PlanarGrasp primitiveGraspAt(const GraspMaps& maps, int branch, int row, int col
 /// cell in row-major order).
 PlanarGrasp bestPrimitiveGrasp(const GraspMaps& maps, int branch);
 
+/// The best grasp of every branch when the branches name different objects (o1 and o2 of a
+/// task): where two branches' argmax cells lie less than `min_separation_cells` apart
+/// (Euclidean, in cells), the branch scoring higher there keeps its cell and the other takes
+/// its best cell at least that far from every kept one. Branches are settled best score first.
+/// 0 gives bestPrimitiveGrasp per branch. Throws UsageError for a negative separation.
+std::vector<PlanarGrasp> separatedBestPrimitiveGrasps(const GraspMaps& maps, double min_separation_cells);
+
 /// Several instances: local maxima of the confidence map with score >= threshold, best
 /// first, each at least `min_distance_cells` (Euclidean, in cells) from every better one
 /// (non-maximum suppression); at most max_count (0 = no limit).

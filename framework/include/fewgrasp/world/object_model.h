@@ -96,6 +96,8 @@ struct ObjectModel {
   double radius() const;
   /// Centre of the bounding box of every outline (object frame); objects are placed by it.
   Eigen::Vector2d extentCentre() const;
+  /// Size of that bounding box along the object's own x and y axes (m).
+  Eigen::Vector2d extentSize() const;
   /// Largest distance of an outline vertex from extentCentre().
   double extentRadius() const;
   /// Index of a part by name; -1 if none.

@@ -104,3 +104,23 @@ TEST(SingleDecoder, RefusesQualityAngleWidthMaps) {
   m.encoding = MapEncoding::QualityAngleWidth;
   EXPECT_THROW(make(0.0, 1).decode(m, scene()), UsageError);
 }
+
+TEST(SingleDecoder, BranchSeparationKeepsTheTwoTargetsOnDifferentObjects) {
+  GraspMaps m = emptyMaps();
+  put(m, 0, 10, 10, 0, 0, 0.9f);   // o1 sure of the object at (10, 10)
+  put(m, 1, 11, 10, 0, 0, 0.6f);   // o2 likes it too, less
+  put(m, 1, 20, 20, 2, 1, 0.4f);   // and has a second object in mind
+  plugin::Params p = plugin::Params::defaults(decoders::SingleDecoder::schema());
+  EXPECT_DOUBLE_EQ(p.get<double>("branch_separation_cells"), 4.0);
+  p.set("branch_separation_cells", 0.0);  // the paper's independent branches
+  auto grasps = decoders::SingleDecoder(p).decode(m, scene());
+  ASSERT_EQ(grasps.size(), 2u);
+  EXPECT_DOUBLE_EQ(grasps[1].pixel.y, 11.5 * 16) << "independent: o2 on o1's object";
+  p.set("branch_separation_cells", 5.0);
+  grasps = decoders::SingleDecoder(p).decode(m, scene());
+  ASSERT_EQ(grasps.size(), 2u);
+  EXPECT_DOUBLE_EQ(grasps[0].pixel.y, 10.5 * 16);
+  EXPECT_DOUBLE_EQ(grasps[1].pixel.x, 20.5 * 16);
+  EXPECT_DOUBLE_EQ(grasps[1].pixel.y, 20.5 * 16);
+  EXPECT_DOUBLE_EQ(grasps[1].pixel.angle_deg, 60);
+}
