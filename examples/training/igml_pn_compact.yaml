@@ -21,7 +21,7 @@ policy:
     adaptive_nu: 0.0
 training:
   dataset: ../../build-igml/datasets/default
-  steps: 40000
+  steps: 42000            # 40 001-42 000 on the dataset regenerated with symmetric labels (models/README.md)
   support_shots: 1
   query_per_task: 4
   tasks_per_step: 1
