@@ -33,3 +33,11 @@ TEST(SuccessTable, UnknownColumnIsMisuse) {
   SuccessTable t;
   EXPECT_THROW(t.at("m", "1-shot", "TS3 N"), fewgrasp::UsageError);
 }
+
+TEST(SuccessTable, CsvQuotesAMethodNameWithAComma) {
+  SuccessTable t;
+  t.at("IGML-P, 5 steps", "5-shot", "TS1 N") = {3, 4};
+  EXPECT_EQ(t.toCsv(),
+            "method,shots,column,successes,trials,rate\n"
+            "\"IGML-P, 5 steps\",5-shot,TS1 N,3,4,0.7500\n");
+}

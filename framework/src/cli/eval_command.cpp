@@ -12,6 +12,7 @@
 
 #include "command.h"
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/csv.h"
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/progress.h"
 #include "fewgrasp/dataset/dataset.h"
@@ -141,8 +142,8 @@ void runEval(const EvalOptions& o) {
         for (const auto& e : r.examples) {
           table.at(pc.name, shot_label, columnOf(*t)).add(e.judgement.success());
           const auto& b = e.judgement.branches;
-          examples << pc.name << "," << shot_label << "," << t->split << "," << t->id << "," << columnOf(*t) << ","
-                   << e.example_id << "," << (e.judgement.success() ? 1 : 0);
+          examples << csvField(pc.name) << "," << shot_label << "," << t->split << "," << t->id << ","
+                   << columnOf(*t) << "," << csvField(e.example_id) << "," << (e.judgement.success() ? 1 : 0);
           for (std::size_t i = 0; i < 2; ++i) examples << "," << (i < b.size() ? evaluation::toString(b[i].status) : "");
           for (std::size_t i = 0; i < 2; ++i) examples << "," << (i < b.size() ? b[i].position_error_cells : 0.0);
           for (std::size_t i = 0; i < 2; ++i) examples << "," << (i < b.size() ? b[i].angle_error_deg : 0.0);

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/csv.h"
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/progress.h"
 #include "fewgrasp/decoder/decoder.h"
@@ -21,13 +22,6 @@ namespace fewgrasp::evaluation {
 namespace {
 
 std::string pct(const Count& c) { return c.toString(); }
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
 
 std::string num(double v, int precision = 3) {
   std::ostringstream s;

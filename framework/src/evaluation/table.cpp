@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "fewgrasp/core/csv.h"
 #include "fewgrasp/core/error.h"
 
 namespace fewgrasp::evaluation {
@@ -62,7 +63,7 @@ std::string SuccessTable::toCsv() const {
       if (n.trials == 0) continue;
       char rate[32];
       std::snprintf(rate, sizeof rate, "%.4f", n.rate());
-      s << method << "," << shots << "," << c << "," << n.successes << "," << n.trials << "," << rate << "\n";
+      s << csvField(method) << "," << csvField(shots) << "," << csvField(c) << "," << n.successes << "," << n.trials << "," << rate << "\n";
     }
   return s.str();
 }

@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/csv.h"
 #include "fewgrasp/pipeline/yaml_config.h"
 #include "fewgrasp/scene/scene_source.h"
 
@@ -61,13 +62,6 @@ std::optional<PluginChoice> readSection(YamlConfig& cfg, const plugin::Registry&
   choice.plugin = name.Scalar();
   choice.params = cfg.readParams(entry->registration.params, node["params"], std::string(rule.key) + ".params");
   return choice;
-}
-
-std::string csvEscape(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 }  // namespace
@@ -161,11 +155,11 @@ PipelineResult runPipeline(const PipelineSpec& spec, const plugin::Registry& reg
     }
   std::ostringstream csv;
   csv << "episode,id,success";
-  for (const auto& c : columns) csv << "," << csvEscape(c);
+  for (const auto& c : columns) csv << "," << csvField(c);
   csv << ",message\n";
   for (std::size_t i = 0; i < result.episodes.size(); ++i) {
     const auto& e = result.episodes[i];
-    csv << i << "," << csvEscape(e.episode_id) << "," << (e.success ? 1 : 0);
+    csv << i << "," << csvField(e.episode_id) << "," << (e.success ? 1 : 0);
     for (const auto& c : columns) {
       double v = 0;
       bool found = false;
@@ -173,7 +167,7 @@ PipelineResult runPipeline(const PipelineSpec& spec, const plugin::Registry& reg
       csv << ",";
       if (found) csv << v;
     }
-    csv << "," << csvEscape(e.message) << "\n";
+    csv << "," << csvField(e.message) << "\n";
   }
   result.results_csv = spec.output / "results.csv";
   writeTextAtomically(result.results_csv, csv.str());

@@ -1,0 +1,14 @@
+// CSV fields: plain text unchanged, commas, quotes and line breaks quoted.
+#include <gtest/gtest.h>
+
+#include "fewgrasp/core/csv.h"
+
+using namespace fewgrasp;
+
+TEST(CsvField, PlainTextIsUnchanged) { EXPECT_EQ(csvField("IGML-P"), "IGML-P"); }
+
+TEST(CsvField, CommasQuotesAndLineBreaksAreQuoted) {
+  EXPECT_EQ(csvField("IGML-P, 5 steps"), "\"IGML-P, 5 steps\"");
+  EXPECT_EQ(csvField("a \"b\""), "\"a \"\"b\"\"\"");
+  EXPECT_EQ(csvField("two\nlines"), "\"two\nlines\"");
+}
