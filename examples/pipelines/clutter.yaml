@@ -25,7 +25,9 @@ policy:
     threads: 2
 decoder:
   plugin: single
-  params: {max_instances: 10}   # alternatives after a failed spot
+  params:
+    max_instances: 10           # alternatives after a failed spot
+    branch_separation_cells: 0  # unadapted, the branches name no objects: o2 must not push o1 away
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}

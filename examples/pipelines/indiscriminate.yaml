@@ -27,6 +27,8 @@ policy:
     threads: 2
 decoder:
   plugin: single                # argmax of branch o1 of the meta-policy's maps
+  params:
+    branch_separation_cells: 0  # unadapted, the branches name no objects: o2 must not push o1 away
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}

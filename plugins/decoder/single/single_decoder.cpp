@@ -27,6 +27,11 @@ double validDepth(const RgbdImage& image, double u, double v, double radius) {
   return best;
 }
 
+// Distance of two grasps in map cells.
+double cellDistance(const GraspMaps& maps, const PlanarGrasp& a, const PlanarGrasp& b) {
+  return std::hypot((a.x - b.x) / maps.cellWidthPx(), (a.y - b.y) / maps.cellHeightPx());
+}
+
 }  // namespace
 
 plugin::ParamSchema SingleDecoder::schema() {
@@ -38,9 +43,9 @@ plugin::ParamSchema SingleDecoder::schema() {
   // different objects, yet most failures of the shipped IGML models were both branches on the
   // same one (docs/RESULTS.md). 3, 4 and 5 cells gave the same Table I; 7 a little less.
   s.number("branch_separation_cells", 4.0,
-           "with one grasp per branch, o1 and o2 are different objects: a branch whose best cell lies closer than "
-           "this to a better-scoring branch's takes its best cell this far away (0 = branches independent, as in "
-           "the paper)").atLeast(0);
+           "o1 and o2 are different objects: a branch whose best cell lies closer than this to a better-scoring "
+           "branch's takes its best cell this far away, and with max_instances > 1 drops its peaks that close to "
+           "that branch's best (0 = branches independent, as in the paper)").atLeast(0);
   s.number("depth_search_px", 6.0, "where the depth image has no reading at a grasp, use the nearest one within this radius").atLeast(0);
   return s;
 }
@@ -56,21 +61,37 @@ std::vector<DecodedGrasp> SingleDecoder::decode(const GraspMaps& maps, const Rgb
   if (maps.encoding != MapEncoding::GraspPrimitives)
     throw UsageError("single decoder: it reads grasp-primitive maps (IGML); these maps are quality/angle/width maps");
   std::vector<DecodedGrasp> out;
-  std::vector<PlanarGrasp> best;  // one per branch, when max_instances is 1
-  if (max_instances_ == 1) {
-    if (branch_separation_cells_ > 0) {
-      best = evaluation::separatedBestPrimitiveGrasps(maps, branch_separation_cells_);
-    } else {
-      for (int b = 0; b < int(maps.branches.size()); ++b) best.push_back(evaluation::bestPrimitiveGrasp(maps, b));
-    }
+  const int branches = int(maps.branches.size());
+  const bool separate = branch_separation_cells_ > 0 && branches > 1;
+  // The best grasp of each branch: the argmax, or with separation the separated one.
+  std::vector<PlanarGrasp> best;
+  if (separate) {
+    best = evaluation::separatedBestPrimitiveGrasps(maps, branch_separation_cells_);
+  } else {
+    for (int b = 0; b < branches; ++b) best.push_back(evaluation::bestPrimitiveGrasp(maps, b));
   }
-  for (int b = 0; b < int(maps.branches.size()); ++b) {
+  for (int b = 0; b < branches; ++b) {
     std::vector<PlanarGrasp> grasps;
+    const PlanarGrasp& first = best[std::size_t(b)];
     if (max_instances_ == 1) {
-      const PlanarGrasp& g = best[std::size_t(b)];
-      if (g.score >= threshold_) grasps.push_back(g);
-    } else {
+      if (first.score >= threshold_) grasps.push_back(first);
+    } else if (!separate) {
       grasps = evaluation::primitivePeaks(maps, b, threshold_, min_distance_cells_, max_instances_);
+    } else {
+      // Several instances with separation: the separated best first, then the branch's other
+      // peaks, without those near it (suppression) or near the best of a branch that
+      // outscores this one (that object is the other branch's).
+      if (first.score >= threshold_) grasps.push_back(first);
+      for (const PlanarGrasp& p : evaluation::primitivePeaks(maps, b, threshold_, min_distance_cells_, 0)) {
+        if (int(grasps.size()) >= max_instances_) break;
+        bool keep = cellDistance(maps, p, first) >= min_distance_cells_ && cellDistance(maps, p, first) > 0;
+        for (int o = 0; o < branches && keep; ++o) {
+          const PlanarGrasp& other = best[std::size_t(o)];
+          const bool outscores = other.score > first.score || (other.score == first.score && o < b);
+          if (o != b && outscores && cellDistance(maps, p, other) < branch_separation_cells_) keep = false;
+        }
+        if (keep) grasps.push_back(p);
+      }
     }
     for (const PlanarGrasp& g : grasps) {
       DecodedGrasp d;

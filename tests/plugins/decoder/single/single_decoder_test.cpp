@@ -124,3 +124,28 @@ TEST(SingleDecoder, BranchSeparationKeepsTheTwoTargetsOnDifferentObjects) {
   EXPECT_DOUBLE_EQ(grasps[1].pixel.y, 20.5 * 16);
   EXPECT_DOUBLE_EQ(grasps[1].pixel.angle_deg, 60);
 }
+
+TEST(SingleDecoder, BranchSeparationDropsPeaksOnTheObjectAnotherBranchHolds) {
+  GraspMaps m = emptyMaps();
+  put(m, 0, 10, 10, 0, 0, 0.9f);   // o1's object
+  put(m, 1, 10, 11, 0, 0, 0.85f);  // o2 peaks on it too (1 cell away) and 2.2 cells away
+  put(m, 1, 12, 10, 0, 0, 0.8f);
+  put(m, 1, 20, 20, 1, 1, 0.7f);   // and on another object
+  put(m, 1, 3, 25, 1, 1, 0.6f);
+  plugin::Params p = plugin::Params::defaults(decoders::SingleDecoder::schema());
+  p.set("max_instances", std::int64_t(5));
+  p.set("min_distance_cells", 1.0);
+  p.set("threshold", 0.1);  // above the 0.05 background
+  auto o2 = [&](double separation) {
+    p.set("branch_separation_cells", separation);
+    std::vector<DecodedGrasp> out;
+    for (const auto& g : decoders::SingleDecoder(p).decode(m, scene()))
+      if (g.branch == 1) out.push_back(g);
+    return out;
+  };
+  ASSERT_EQ(o2(0.0).size(), 4u) << "independent: every peak of o2";
+  const auto separated = o2(4.0);
+  ASSERT_EQ(separated.size(), 2u) << "the two peaks on o1's object are dropped";
+  EXPECT_DOUBLE_EQ(separated[0].pixel.x, 20.5 * 16);
+  EXPECT_DOUBLE_EQ(separated[1].pixel.x, 25.5 * 16);
+}
