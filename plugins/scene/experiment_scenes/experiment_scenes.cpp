@@ -46,21 +46,13 @@ double halfExtent(const world::Part& p, bool along_x) {
   return (hi - lo) / 2;
 }
 
-// The footprint's extents along the object's own x and y axes.
-Eigen::Vector2d footprintSize(const world::ObjectModel& m) {
-  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
-  for (const auto& part : m.parts)
-    for (const auto& v : part.outline) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
-  return hi - lo;
-}
-
 // Whether `object` can lie inside `box` (its floor part is the inside) with `margin` to spare
 // on each axis: its short side across the box, its long side along it.
 bool fitsInside(const world::ObjectModel& object, const world::ObjectModel& box, double margin) {
   const int floor = box.partIndex("floor");
   if (floor < 0) return false;
   const world::Part& f = box.parts[std::size_t(floor)];
-  const Eigen::Vector2d o = footprintSize(object), b(2 * halfExtent(f, true), 2 * halfExtent(f, false));
+  const Eigen::Vector2d o = object.extentSize(), b(2 * halfExtent(f, true), 2 * halfExtent(f, false));
   return o.minCoeff() + margin <= b.minCoeff() && o.maxCoeff() + margin <= b.maxCoeff();
 }
 
