@@ -84,7 +84,8 @@ std::vector<DecodedGrasp> SingleDecoder::decode(const GraspMaps& maps, const Rgb
       if (first.score >= threshold_) grasps.push_back(first);
       for (const PlanarGrasp& p : evaluation::primitivePeaks(maps, b, threshold_, min_distance_cells_, 0)) {
         if (int(grasps.size()) >= max_instances_) break;
-        bool keep = cellDistance(maps, p, first) >= min_distance_cells_ && cellDistance(maps, p, first) > 0;
+        const double from_first = cellDistance(maps, p, first);
+        bool keep = from_first > 0 && from_first >= min_distance_cells_;
         for (int o = 0; o < branches && keep; ++o) {
           const PlanarGrasp& other = best[std::size_t(o)];
           const bool outscores = other.score > first.score || (other.score == first.score && o < b);

@@ -15,13 +15,11 @@ policy:
 training:
   dataset: ../../../build-grconv/datasets/default
   split: train
-  steps: 2200             # a fixed step count keeps training deterministic (a time limit would not);
-                          # ~7 s per batch of 8 here with 2 threads (see docs/RESULTS.md).
-                          # Steps 1 701-2 200 ran on the dataset regenerated with symmetric labels
-                          # (models/README.md)
+  steps: 1700             # a fixed step count keeps training deterministic (a time limit would not);
+                          # ~7 s per batch of 8 here with 2 threads (see docs/RESULTS.md)
   batch_size: 8
   learning_rate: 0.001
-  learning_rate_milestones: [1400]   # then 1e-4 for the last 800 steps, to settle on a minimum
+  learning_rate_milestones: [1400]   # then 1e-4 for the last 300 steps, to settle on a minimum
   learning_rate_gamma: 0.1
   checkpoint_every: 25
   validate_every: 100
