@@ -10,12 +10,17 @@
 namespace fewgrasp::world {
 namespace {
 
-// Height above the object's base of its highest surface at object-frame point q (0 if none).
-double topOfObject(const ObjectModel& m, const Eigen::Vector2d& q) {
-  double h = 0;
+// The highest surface of the object at object-frame point q: its height above the object's
+// base (0 if none) and the part it belongs to (nullptr if none).
+struct TopSurface {
+  double height = 0;
+  const Part* part = nullptr;
+};
+TopSurface topOfObject(const ObjectModel& m, const Eigen::Vector2d& q) {
+  TopSurface top;
   for (const auto& p : m.parts)
-    if (auto t = p.topAt(q)) h = std::max(h, *t);
-  return h;
+    if (auto t = p.topAt(q); t && (!top.part || *t >= top.height)) top = {*t, &p};  // ties: the later part
+  return top;
 }
 
 }  // namespace
@@ -43,8 +48,10 @@ std::vector<ImageGrasp> pointGrasps(const Scene& scene, std::size_t index, int p
       const Part& part = m.parts[std::size_t(m.partIndex(dp.part))];
       top = part.topAt(dp.position).value_or(part.profile.bottom_m + part.profile.height_m);
     } else {
-      for (const Part& p : m.parts)
-        if (auto t = p.topAt(position); t && *t >= top) top = *t, part_name = p.name;
+      // A turned copy lies on whichever part is uppermost there (validate() checks it lies on one).
+      const TopSurface surface = topOfObject(m, position);
+      top = surface.height;
+      if (surface.part) part_name = surface.part->name;
     }
     const Eigen::Vector3d P = o.pose.toRobot(position, top);
     const Eigen::Vector2d px = camera.robotToPixel(P);
@@ -62,7 +69,7 @@ std::vector<ImageGrasp> pointGrasps(const Scene& scene, std::size_t index, int p
     g.turn = turn;
     if (dp.second_point) {
       const Eigen::Vector2d q = R * *dp.second_point;
-      g.second_point_px = camera.robotToPixel(o.pose.toRobot(q, topOfObject(m, q)));
+      g.second_point_px = camera.robotToPixel(o.pose.toRobot(q, topOfObject(m, q).height));
     }
     if (!dp.any_angle) {
       g.grasp.angle_deg = objectAngle;
