@@ -16,6 +16,11 @@ namespace {
 // a symmetric point too), so that a grasp centred on it has pixels around it.
 constexpr int kLabelBorderPx = 4;
 
+// Whether pixel (u, v) lies at least kLabelBorderPx inside an image of `size`.
+bool clearOfBorder(const cv::Size& size, int u, int v) {
+  return u >= kLabelBorderPx && v >= kLabelBorderPx && u < size.width - kLabelBorderPx && v < size.height - kLabelBorderPx;
+}
+
 }  // namespace
 
 std::string toString(ExampleRole r) {
@@ -150,8 +155,7 @@ std::vector<ObjectTruth> labelScene(const Scene& scene, const RenderResult& rend
     auto shown = [&](const ImageGrasp& g) {
       if (g.turn == 0 || render.instances.empty()) return true;
       const int u = int(std::lround(g.grasp.x)), v = int(std::lround(g.grasp.y));
-      return u >= kLabelBorderPx && v >= kLabelBorderPx && u < size.width - kLabelBorderPx &&
-             v < size.height - kLabelBorderPx && render.instances.at<std::uint8_t>(v, u) == i + 1;
+      return clearOfBorder(size, u, v) && render.instances.at<std::uint8_t>(v, u) == i + 1;
     };
     for (ImageGrasp& g : objectGrasps(scene, i, camera)) {
       if (!inside({g.grasp.x, g.grasp.y}) || !shown(g)) continue;
@@ -186,8 +190,7 @@ std::string targetProblem(const RenderedExample& ex, double min_visible) {
       return o.object_id + " shows " + std::to_string(o.visible_fraction) + " of itself";
     for (const auto& g : o.target_grasps) {
       const int u = int(std::lround(g.grasp.x)), v = int(std::lround(g.grasp.y));
-      if (u < kLabelBorderPx || v < kLabelBorderPx || u >= size.width - kLabelBorderPx || v >= size.height - kLabelBorderPx)
-        return o.object_id + " grasp outside the image";
+      if (!clearOfBorder(size, u, v)) return o.object_id + " grasp outside the image";
       if (ex.render.instances.at<std::uint8_t>(v, u) != o.scene_index + 1) return o.object_id + " grasp pixel shows another object";
       if (g.second_point_px) {
         const auto& p2 = *g.second_point_px;

@@ -63,21 +63,22 @@ std::vector<DecodedGrasp> SingleDecoder::decode(const GraspMaps& maps, const Rgb
   std::vector<DecodedGrasp> out;
   const int branches = int(maps.branches.size());
   const bool separate = branch_separation_cells_ > 0 && branches > 1;
-  // The best grasp of each branch: the argmax, or with separation the separated one.
+  // The best grasp of each branch: with separation the separated one, else the argmax
+  // (needed only for one grasp per branch: independent peaks come from primitivePeaks).
   std::vector<PlanarGrasp> best;
   if (separate) {
     best = evaluation::separatedBestPrimitiveGrasps(maps, branch_separation_cells_);
-  } else {
+  } else if (max_instances_ == 1) {
     for (int b = 0; b < branches; ++b) best.push_back(evaluation::bestPrimitiveGrasp(maps, b));
   }
   for (int b = 0; b < branches; ++b) {
     std::vector<PlanarGrasp> grasps;
-    const PlanarGrasp& first = best[std::size_t(b)];
-    if (max_instances_ == 1) {
-      if (first.score >= threshold_) grasps.push_back(first);
-    } else if (!separate) {
+    if (!separate && max_instances_ > 1) {
       grasps = evaluation::primitivePeaks(maps, b, threshold_, min_distance_cells_, max_instances_);
+    } else if (max_instances_ == 1) {
+      if (best[std::size_t(b)].score >= threshold_) grasps.push_back(best[std::size_t(b)]);
     } else {
+      const PlanarGrasp& first = best[std::size_t(b)];
       // Several instances with separation: the separated best first, then the branch's other
       // peaks, without those near it (suppression) or near the best of a branch that
       // outscores this one (that object is the other branch's).
