@@ -3,7 +3,8 @@
 # copies on the table among six distractors) and of its box; the shipped IGML-P adapts on them
 # (one inner step), then the pick executor looks, takes the most confident o1 grasp at or above
 # the threshold, plans it for the UR5, grasps with the physical outcome model, puts what it
-# lifted into the box that branch o2 found, and looks again.
+# lifted into the box that branch o2 found (its first peak at or above the executor's
+# container_threshold whose depth shows a box's inside), and looks again.
 # Paper (real UR5, 10 runs): precision 93.4 %, recall 87.1 % at threshold 0.8 (see the note at
 # the threshold below). This demo runs five episodes (one per target kind), well under a minute
 # on 2 cores; the full experiment is examples/pipelines/pick_place_1.yaml.
@@ -39,8 +40,8 @@ executor:
   plugin: pick
   params:
     shots: 5
-    # The paper picks at confidence >= 0.8. The compact IGML-P shipped here (30 000 meta-steps,
-    # 1 h 22 min on 2 cores) is rarely that confident, so at 0.8 it skips nearly every grasp
+    # The paper picks at confidence >= 0.8. The compact IGML-P shipped here (trained in under
+    # 2 h on 2 cores) is rarely that confident, so at 0.8 it skips nearly every grasp
     # (measured: pick_place_1.yaml lifts nothing). The demo uses 0.3 to show the whole loop;
     # examples/pipelines/pick_place_1.yaml keeps the paper's 0.8. See docs/RESULTS.md.
     threshold: 0.3

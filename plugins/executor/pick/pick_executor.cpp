@@ -28,6 +28,10 @@ plugin::ParamSchema PickExecutor::schema() {
   s.flag("adapt", true, "adapt on the support set; false: use the policy as it is (meta-policy, indiscriminate)");
   s.integer("branch", 0, "policy branch of the objects to pick (0 = o1)").range(0, 15);
   s.number("threshold", 0.8, "confidence a grasp needs to be executed (the paper: 0.8)").range(0.0, 1.0);
+  s.number("container_threshold", 0.1,
+           "confidence a container-branch grasp needs to be tried as the container; the depth image must then "
+           "show the container's inside there, most confident first")
+      .range(0.0, 1.0);
   s.text("targets", std::string("instance"),
          "which lifted objects count as correct: the task's o1 instance, any of its family, or any object")
       .oneOf({"instance", "family", "any"});
@@ -51,6 +55,7 @@ PickExecutor::PickExecutor(const plugin::Params& p)
     : shots_(p.get<int>("shots")), branch_(p.get<int>("branch")), container_branch_(p.get<int>("container_branch")),
       max_attempts_(p.get<int>("max_attempts")), max_failures_(p.get<int>("max_failures")),
       frames_(p.get<int>("frames")), adapt_(p.get<bool>("adapt")), threshold_(p.get<double>("threshold")),
+      container_threshold_(p.get<double>("container_threshold")),
       exclusion_px_(p.get<double>("exclusion_px")) {
   const std::string place = p.get<std::string>("place"), targets = p.get<std::string>("targets");
   place_ = place == "bin" ? PlaceMode::Bin : PlaceMode::Container;
@@ -66,6 +71,53 @@ PickExecutor::PickExecutor(const plugin::Params& p)
   command_.opening_margin_m = p.get<double>("opening_margin_m");
 }
 
+namespace {
+
+/// The container as one look shows it: the grasp of the container branch it was found from
+/// and its inside, or no inside when none of the `candidates` grasps shows one.
+struct ContainerSighting {
+  const DecodedGrasp* grasp = nullptr;
+  std::optional<ContainerInterior> inside;
+  int candidates = 0;
+};
+
+/// Tries the grasps of `branch` at or above `threshold`, most confident first, until one shows
+/// a container's inside in the depth image. Branch o2 only localizes the container, so its
+/// second or third peak is as good as the first once the depth image confirms a box there.
+ContainerSighting sightContainer(const Perception& per, int branch, double threshold) {
+  std::vector<const DecodedGrasp*> candidates;
+  for (const auto& g : per.grasps)
+    if (g.branch == branch && g.pixel.score >= threshold) candidates.push_back(&g);
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const DecodedGrasp* a, const DecodedGrasp* b) { return a->pixel.score > b->pixel.score; });
+  ContainerSighting seen;
+  seen.candidates = int(candidates.size());
+  if (!candidates.empty()) seen.grasp = candidates.front();
+  for (const DecodedGrasp* c : candidates) {
+    std::optional<ContainerInterior> inside;
+    if (c->second_point_px) {
+      // Two-point decoding names the inside directly: p2 is the box's middle.
+      const float d = per.view.depthAt(c->second_point_px->x(), c->second_point_px->y());
+      if (d > 0) {
+        ContainerInterior ci;
+        ci.centre = per.view.camera.pixelToRobot(c->second_point_px->x(), c->second_point_px->y(), d);
+        ci.across_yaw_rad = c->robot.yaw_rad;
+        inside = ci;
+      }
+    } else {
+      inside = locateContainerInterior(per.view, c->pixel);
+    }
+    if (inside) {
+      seen.grasp = c;
+      seen.inside = inside;
+      break;
+    }
+  }
+  return seen;
+}
+
+}  // namespace
+
 /// What one episode did, summed over the targets of its sequence.
 struct PickExecutor::EpisodeTally {
   int tries = 0, attempts = 0, true_picks = 0, false_picks = 0, repicks = 0, plan_failures = 0, frames = 0;
@@ -74,11 +126,20 @@ struct PickExecutor::EpisodeTally {
   std::vector<std::string> stops, frame_paths;
   std::string last_failure;
 
+  /// Where an attempt meant to put the object: the container grasp it was found from (if any)
+  /// and the place point, both drawn into the attempt's frame.
+  struct PlaceMark {
+    const DecodedGrasp* container = nullptr;
+    std::optional<Eigen::Vector2d> place_px;
+  };
+
   /// Writes a PNG frame of an attempt while the episode's frame budget lasts.
   void frame(ExecutionContext& ctx, const RgbdImage& view, const DecodedGrasp& g, const cv::Scalar& colour,
-             const std::string& what, int budget) {
+             const std::string& what, int budget, const PlaceMark& mark) {
     if (frames >= budget) return;
     cv::Mat pic = view.rgb.clone();
+    if (mark.container) drawGrasp(pic, mark.container->pixel, kColourInfo, fmt::format("box {:.2f}", mark.container->pixel.score));
+    if (mark.place_px) drawMarker(pic, *mark.place_px, kColourInfo, "place");
     drawGrasp(pic, g.pixel, colour, fmt::format("{:.2f}", g.pixel.score));
     drawCaption(pic, fmt::format("episode {} attempt {}: {}", ctx.episode_index, tries, what));
     frame_paths.push_back(ctx.report.addFigure(fmt::format("pick_e{:03d}_{:02d}", ctx.episode_index, frames++), pic).string());
@@ -114,9 +175,8 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     const int ci = w.scene().find(container_id);
     return ci >= 0 && ci != object && containment(w.scene(), std::size_t(ci), std::size_t(object)) == Containment::Inside;
   };
-  auto frame = [&](const RgbdImage& view, const DecodedGrasp& g, const cv::Scalar& colour, const std::string& what) {
-    tally.frame(ctx, view, g, colour, what, frames_);
-  };
+  auto frame = [&](const RgbdImage& view, const DecodedGrasp& g, const cv::Scalar& colour, const std::string& what,
+                   const EpisodeTally::PlaceMark& mark = {}) { tally.frame(ctx, view, g, colour, what, frames_, mark); };
 
   while (tally.tries - first_try < max_attempts_) {
     if (targets > 0 && settled >= targets) { stop = "every target placed"; break; }
@@ -131,26 +191,23 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     // Where the object will go: the container's inside seen in this view, or the bin.
     Eigen::Vector2d place_xy = bin_xy_;
     double place_yaw = cmd->yaw_rad;
+    EpisodeTally::PlaceMark mark;
     if (place_ == PlaceMode::Container) {
-      const DecodedGrasp* c = bestGrasp(per.grasps, container_branch_, threshold_);
-      if (!c) { stop = "no container grasp at or above the threshold"; --tally.tries; break; }
-      std::optional<ContainerInterior> inside;
-      if (c->second_point_px) {
-        const float d = per.view.depthAt(c->second_point_px->x(), c->second_point_px->y());
-        if (d > 0) {
-          ContainerInterior ci;
-          ci.centre = per.view.camera.pixelToRobot(c->second_point_px->x(), c->second_point_px->y(), d);
-          ci.across_yaw_rad = c->robot.yaw_rad;
-          inside = ci;
-        }
-      } else {
-        inside = locateContainerInterior(per.view, c->pixel);
+      const ContainerSighting seen = sightContainer(per, container_branch_, container_threshold_);
+      mark.container = seen.grasp;
+      if (!seen.inside) {
+        stop = seen.candidates == 0
+                   ? fmt::format("no container grasp at or above the container threshold {:.2f}", container_threshold_)
+                   : fmt::format("none of the {} container grasps at or above {:.2f} shows a container interior",
+                                 seen.candidates, container_threshold_);
+        --tally.tries;
+        break;
       }
-      if (!inside) { stop = "the container branch's grasp shows no container interior"; --tally.tries; break; }
-      place_xy = inside->centre.head<2>();
+      place_xy = seen.inside->centre.head<2>();
+      mark.place_px = per.view.camera.robotToPixel(seen.inside->centre);
       // Close along the box's across direction, so an object held across its length lies
       // along the box; of the two equivalent yaws take the one nearer the grasp's.
-      const double a = inside->across_yaw_rad;
+      const double a = seen.inside->across_yaw_rad;
       place_yaw = std::abs(std::remainder(a - cmd->yaw_rad, 2 * M_PI)) <= M_PI / 2 ? a : a + M_PI;
     }
     // The place point is for the object's middle: shift the gripper by where the object lies
@@ -165,7 +222,7 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
       const std::string why = fmt::format("plan failed ({}{}): {}", planning::toString(plan->status),
                                           plan->failed_leg.empty() ? "" : ", leg " + plan->failed_leg, plan->reason);
       ++tally.outcomes["plan_" + planning::toString(plan->status)];
-      frame(per.view, *g, kColourFailure, why);
+      frame(per.view, *g, kColourFailure, why, mark);
       tally.last_failure = why;
       if (++in_row >= max_failures_) { stop = fmt::format("{} failed attempts in a row", in_row); break; }
       continue;
@@ -179,7 +236,7 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     ++tally.outcomes[toString(out.status)];
     if (!out.held()) {
       failed_px.push_back(g_px);
-      frame(per.view, *g, kColourFailure, toString(out.status) + ": " + out.reason);
+      frame(per.view, *g, kColourFailure, toString(out.status) + ": " + out.reason, mark);
       tally.last_failure = toString(out.status) + ": " + out.reason;
       if (++in_row >= max_failures_) { stop = fmt::format("{} failed grasps in a row", in_row); break; }
       continue;
@@ -214,7 +271,8 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     if (correct && placed_ok) ++settled;
     frame(per.view, *g, correct && !from_container ? kColourSuccess : kColourTarget,
           fmt::format("{} {} ({}), {}", from_container ? "REPICKED from the container" : correct ? "picked" : "WRONG object",
-                      model->id, out.part, where));
+                      model->id, out.part, where),
+          mark);
     tally.last_failure.clear();
   }
   // A target dropped beside the container stays on the table and may be picked again:

@@ -45,7 +45,7 @@ class PickExecutor : public Executor {
 
   int shots_, branch_, container_branch_, max_attempts_, max_failures_, frames_;
   bool adapt_;
-  double threshold_, exclusion_px_;
+  double threshold_, container_threshold_, exclusion_px_;
   PlaceMode place_;
   TargetRule rule_;
   Eigen::Vector2d bin_xy_;

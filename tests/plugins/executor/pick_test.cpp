@@ -124,6 +124,24 @@ TEST(PickExecutor, GraspsBelowTheThresholdAreNotExecuted) {
   EXPECT_EQ(metric(lower.result, "true_picks"), 1);
 }
 
+TEST(PickExecutor, TheContainerIsFoundAtTheFirstContainerGraspWhoseDepthShowsAnInside) {
+  // Branch o2's most confident grasp is on the distractor, where the depth image shows no box;
+  // its weaker second one is on the box's wall.
+  const DecodedGrasp on_distractor = decoded(1, 0.33, -0.05, 0.02, kAcrossX, 0.03, 0.95);
+  DecodedGrasp weak_box = boxGrasp();
+  weak_box.pixel.score = weak_box.robot.score = 0.2;
+  const PickRun r = runPick({targetGrasp(), on_distractor, weak_box}, nullptr, params({}), "second_container_grasp");
+  EXPECT_TRUE(r.result.success) << r.result.message;
+  EXPECT_EQ(metric(r.result, "placed"), 1);
+  // Below container_threshold the box's grasp is not tried, and the stop says why.
+  const PickRun strict = runPick({targetGrasp(), on_distractor, weak_box}, nullptr,
+                                 params({{"container_threshold", 0.5}}), "container_threshold");
+  EXPECT_EQ(metric(strict.result, "attempts"), 0);
+  EXPECT_NE(strict.result.message.find("none of the 1 container grasps at or above 0.50 shows a container interior"),
+            std::string::npos)
+      << strict.result.message;
+}
+
 TEST(PickExecutor, APhysicalFailureIsCountedByCauseAndNotRepeatedOnTheSameSpot) {
   // Decoded too narrow for the block: the fingers land on it (and the margin does not help).
   DecodedGrasp narrow = targetGrasp();
