@@ -27,7 +27,8 @@ policy:
     threads: 2
 decoder:
   plugin: two_point
-  params: {point_branch: 0, second_branch: 1, closing: maps}
+  # p2 on the same object as p1: the head lies at most about 16 cm from the middle of the body
+  params: {point_branch: 0, second_branch: 1, closing: maps, second_point_within_m: 0.18}
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}

@@ -14,23 +14,32 @@ plugin::ParamSchema TwoPointDecoder::schema() {
   s.number("threshold", 0.0, "smallest confidence of p1 and of p2 for a grasp (paper: 0.8 to pick or skip)")
       .range(0.0, 1.0);
   s.flag("refine", true, "refine each peak to sub-cell precision (three-point log-parabola fit along u and v)");
+  s.flag("refine_angle", true,
+         "refine the closing angle between orientation bins (three-point fit over the neighbouring bins at p1); "
+         "false: the bin's angle, as in the paper");
   s.text("closing", std::string("maps"),
          "gripper closing direction: the best orientation primitive at p1 (maps), or across / along p1->p2")
       .oneOf({"maps", "perpendicular", "parallel"});
   s.integer("point_branch", 0, "branch giving the grasping point p1").range(0, 15);
   s.integer("second_branch", 1, "branch giving the second point p2").range(0, 15);
+  s.number("second_point_within_m", 0.0,
+           "look for p2 only this far from p1 (m; both lie on one object, e.g. 0.07 for a peg's tip); "
+           "0 = anywhere in the image (the paper)")
+      .range(0.0, 2.0);
   return s;
 }
 
 TwoPointDecoder::TwoPointDecoder(const plugin::Params& p) {
   o_.threshold = p.get<double>("threshold");
   o_.refine = p.get<bool>("refine");
+  o_.refine_angle = p.get<bool>("refine_angle");
   const std::string c = p.get<std::string>("closing");
   o_.closing = c == "perpendicular" ? ClosingSource::Perpendicular
                : c == "parallel"    ? ClosingSource::Parallel
                                     : ClosingSource::Maps;
   o_.point_branch = p.get<int>("point_branch");
   o_.second_branch = p.get<int>("second_branch");
+  o_.second_point_within_m = p.get<double>("second_point_within_m");
   if (o_.point_branch == o_.second_branch) {
     std::ostringstream s;
     s << "two_point decoder: point_branch = second_branch = " << o_.point_branch
@@ -80,6 +89,17 @@ double objectAngleDeg(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2) {
   return a >= 360.0 ? 0.0 : a;
 }
 
+double refinedBinOffset(double l, double c, double r) {
+  // The same three-point fit as for positions: on the logarithm when all three are positive.
+  if (l > 0 && c > 0 && r > 0) {
+    l = std::log(l);
+    c = std::log(c);
+    r = std::log(r);
+  }
+  const double d = l - 2 * c + r;
+  return d < 0 ? std::clamp(0.5 * (l - r) / d, -0.5, 0.5) : 0.0;
+}
+
 namespace {
 int argmaxAt(const GraspMaps& maps, int branch, int first, int count, cv::Point cell) {
   int best = 0;
@@ -102,11 +122,23 @@ std::vector<DecodedGrasp> TwoPointDecoder::decode(const GraspMaps& maps, const R
     throw UsageError(s.str());
   }
   const double cw = maps.cellWidthPx(), ch = maps.cellHeightPx();
-  const Peak a = findPeak(confidenceMap(maps, o_.point_branch), o_.refine);
-  const Peak b = findPeak(confidenceMap(maps, o_.second_branch), o_.refine);
-  if (a.confidence < o_.threshold || b.confidence < o_.threshold) return {};
   const auto toPixel = [&](cv::Point2d c) { return Eigen::Vector2d((c.x + 0.5) * cw - 0.5, (c.y + 0.5) * ch - 0.5); };
-  const Eigen::Vector2d p1 = toPixel(a.refined), p2 = toPixel(b.refined);
+  const Peak a = findPeak(confidenceMap(maps, o_.point_branch), o_.refine);
+  const Eigen::Vector2d p1 = toPixel(a.refined);
+  cv::Mat second_conf = confidenceMap(maps, o_.second_branch);
+  if (o_.second_point_within_m > 0) {
+    const double depth = quality_peaks::depthUnder(image, p1.x(), p1.y());
+    if (!(depth > 0))
+      throw UsageError("two_point decoder: second_point_within_m needs a depth image to turn metres into pixels");
+    const double radius_px = image.camera.metresToPixels(o_.second_point_within_m, depth);
+    // Cells farther away cannot win: -1 is below every sigmoid confidence.
+    for (int y = 0; y < second_conf.rows; ++y)
+      for (int x = 0; x < second_conf.cols; ++x)
+        if ((toPixel(cv::Point2d(x, y)) - p1).norm() > radius_px) second_conf.at<float>(y, x) = -1.0f;
+  }
+  const Peak b = findPeak(second_conf, o_.refine);
+  if (a.confidence < o_.threshold || b.confidence < o_.threshold) return {};
+  const Eigen::Vector2d p2 = toPixel(b.refined);
   const double object_angle = objectAngleDeg(p1, p2);
 
   const auto grasp = [&](int branch, const Peak& peak, const Eigen::Vector2d& px) {
@@ -115,7 +147,14 @@ std::vector<DecodedGrasp> TwoPointDecoder::decode(const GraspMaps& maps, const R
     g.branch = branch;
     g.pixel.x = px.x();
     g.pixel.y = px.y();
-    g.pixel.angle_deg = maps.layout.orientationDeg(argmaxAt(maps, branch, 0, n, peak.cell));
+    const int bin = argmaxAt(maps, branch, 0, n, peak.cell);
+    g.pixel.angle_deg = maps.layout.orientationDeg(bin);
+    if (o_.refine_angle && n >= 3) {
+      // Orientation bins wrap round: the neighbour of bin 0 is bin n - 1 (180 degrees on).
+      const auto score = [&](int i) { return double(maps.branches[branch][(i + n) % n].at<float>(peak.cell)); };
+      const double offset = refinedBinOffset(score(bin - 1), score(bin), score(bin + 1));
+      g.pixel.angle_deg = wrapGraspAngleDeg(maps.layout.orientationDeg(bin) + offset * 180.0 / n);
+    }
     g.pixel.width_px = maps.layout.widthPx(argmaxAt(maps, branch, n, m, peak.cell));
     g.pixel.score = std::clamp(peak.confidence, 0.0, 1.0);
     g.object_angle_deg = object_angle;

@@ -107,6 +107,46 @@ TEST(TwoPoint, BelowThresholdGivesNoGrasp) {
   EXPECT_EQ(TwoPointDecoder(o).decode(maps, image448()).size(), 2u);
 }
 
+TEST(TwoPoint, TheSecondPointIsSoughtNearTheFirstWhenAsked) {
+  GraspMaps maps = emptyMaps(2);
+  addBlob(maps, 0, 10, 10, 0.95, 0, 0);
+  addBlob(maps, 1, 22, 10, 0.9, 0, 0);  // on another object, 12 cells (192 px, 0.26 m) away
+  addBlob(maps, 1, 13, 10, 0.6, 0, 0);  // the tip, 3 cells (48 px, 0.065 m) away
+  const auto x_of = [](double cell) { return (cell + 0.5) * 16 - 0.5; };
+  const auto anywhere = TwoPointDecoder(TwoPointOptions{}).decode(maps, image448());
+  ASSERT_EQ(anywhere.size(), 2u);
+  EXPECT_NEAR(anywhere[0].second_point_px->x(), x_of(22), 4.0);
+  TwoPointOptions near;
+  near.second_point_within_m = 0.10;  // 74 px at the test image's 0.68 m and 500 px focal length
+  const auto within = TwoPointDecoder(near).decode(maps, image448());
+  ASSERT_EQ(within.size(), 2u);
+  EXPECT_NEAR(within[0].second_point_px->x(), x_of(13), 4.0);
+  EXPECT_NEAR(within[1].pixel.score, 0.6, 0.02);
+  EXPECT_NEAR(*within[0].object_angle_deg, 0.0, 1.0);
+}
+
+TEST(TwoPoint, TheClosingAngleIsRefinedBetweenOrientationBins) {
+  // Orientation scores at p1 shaped as a Gaussian over the angle (sigma 20 degrees) centred at
+  // `true_deg`, which the log-parabola fit recovers exactly; 180-degree wrap included.
+  for (const double true_deg : {70.0, 175.0, 3.0}) {
+    GraspMaps maps = emptyMaps(2);
+    for (int i = 0; i < maps.layout.orientations; ++i) {
+      const double d = graspAngleDistanceDeg(maps.layout.orientationDeg(i), true_deg);
+      maps.branches[0][i].at<float>(10, 10) = float(0.9 * std::exp(-d * d / (2 * 20.0 * 20.0)));
+    }
+    maps.branches[0][maps.layout.orientations].at<float>(10, 10) = 0.9f;
+    addBlob(maps, 1, 14, 10, 0.8, 0, 0);
+    const auto refined = TwoPointDecoder(TwoPointOptions{}).decode(maps, image448());
+    ASSERT_EQ(refined.size(), 2u);
+    EXPECT_NEAR(graspAngleDistanceDeg(refined[0].pixel.angle_deg, true_deg), 0.0, 0.5) << true_deg;
+    TwoPointOptions binned;
+    binned.refine_angle = false;
+    const double bin_deg = TwoPointDecoder(binned).decode(maps, image448())[0].pixel.angle_deg;
+    EXPECT_DOUBLE_EQ(std::fmod(bin_deg, 30.0), 0.0) << true_deg;
+    EXPECT_LE(graspAngleDistanceDeg(bin_deg, true_deg), 15.0) << true_deg;
+  }
+}
+
 TEST(TwoPoint, ConfidenceIsTheMeanOfOrientationAndWidthMaxima) {
   GraspMaps maps = emptyMaps(1);
   maps.branches[0][3].at<float>(5, 7) = 0.8f;  // orientation bin 3
