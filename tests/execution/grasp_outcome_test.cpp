@@ -71,6 +71,24 @@ TEST(GraspOutcome, OpeningNarrowerThanThePartIsTooNarrow) {
   EXPECT_NEAR(o.part_width_m, 0.03, 0.001);
 }
 
+TEST(GraspOutcome, AFingerOnAWiderPartBesideTheGraspLineSaysSo) {
+  // A 20 mm shaft along x with a 50 mm wide knob starting 8 mm from the grasp line: the
+  // opening fits the shaft, but a finger's 22 mm pad reaches over the knob.
+  world::ObjectModel m{"peg", "peg", {}, {}};
+  m.parts.push_back(prism("shaft", rect(-0.05, -0.01, 0.008, 0.01), 0.02));
+  m.parts.push_back(prism("knob", rect(0.008, -0.025, 0.03, 0.025), 0.02));
+  m.points.push_back(point("shaft", {0, 0}, 0.03));
+  m.validate();
+  world::Scene s;
+  s.add(std::make_shared<const world::ObjectModel>(m), {0.45, 0.0, 0.0, 0.0});
+  const auto o = evaluateGrasp(s, GripperModel{}, grasp(0.45, 0, 0.01, kAcrossX, 0.035));
+  EXPECT_EQ(o.status, GraspStatus::TooNarrow) << o.reason;
+  EXPECT_NEAR(o.part_width_m, 0.02, 0.001);
+  EXPECT_NE(o.reason.find("beside the grasp line"), std::string::npos) << o.reason;
+  // Well away from the knob the same opening holds the shaft.
+  EXPECT_EQ(evaluateGrasp(s, GripperModel{}, grasp(0.41, 0, 0.01, kAcrossX, 0.035)).status, GraspStatus::Held);
+}
+
 TEST(GraspOutcome, ClosingOnEmptyTableMisses) {
   const auto o = evaluateGrasp(oneBlock(), GripperModel{}, grasp(0.30, 0.1, 0.01, kAcrossX, 0.045));
   EXPECT_EQ(o.status, GraspStatus::Missed);

@@ -137,9 +137,15 @@ GraspOutcome evaluateGrasp(const world::Scene& scene, const GripperModel& g, con
       o.object = hit;
       o.part = scene.objects[std::size_t(hit)].model->parts[std::size_t(target.part)].name;
       o.part_width_m = runWidth(scene.objects[std::size_t(hit)], c, d, z, target.s);
-      o.reason = fmt::format("the opening ({:.0f} mm) is narrower than the {} of {} at the grasp line ({:.0f} mm): "
-                             "a finger lands on it",
-                             mm(w), o.part, idOf(hit), mm(o.part_width_m));
+      o.reason = o.part_width_m < w
+                     // The part on the grasp line fits; the finger's pad meets the object beside
+                     // that line (a peg's wider knob next to its shaft).
+                     ? fmt::format("a finger lands on {} ({:.0f} mm high) beside the grasp line: the {} there "
+                                   "({:.0f} mm) fits the opening ({:.0f} mm), the object next to it does not",
+                                   idOf(hit), mm(top), o.part, mm(o.part_width_m), mm(w))
+                     : fmt::format("the opening ({:.0f} mm) is narrower than the {} of {} at the grasp line "
+                                   "({:.0f} mm): a finger lands on it",
+                                   mm(w), o.part, idOf(hit), mm(o.part_width_m));
       narrow = o;
       continue;
     }
