@@ -28,8 +28,9 @@ policy:
     threads: 2
 decoder:
   plugin: two_point
-  # p2 on the same object as p1: the tip lies at most about 5 cm from where the peg is held
-  params: {point_branch: 0, second_branch: 1, closing: maps, second_point_within_m: 0.07}
+  # p2 on the same object as p1 (the raised surface p1 lies on in depth, and near it): the tip lies at most about 5 cm from where the peg is held
+  params: {point_branch: 0, second_branch: 1, closing: maps, second_point_within_m: 0.07,
+           second_point_on_object: true}
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}

@@ -27,8 +27,9 @@ policy:
     threads: 2
 decoder:
   plugin: two_point
-  # p2 on the same object as p1: the head lies at most about 16 cm from the middle of the body
-  params: {point_branch: 0, second_branch: 1, closing: maps, second_point_within_m: 0.18}
+  # p2 on the same object as p1 (the raised surface p1 lies on in depth, and near it): the head lies at most about 16 cm from the middle of the body
+  params: {point_branch: 0, second_branch: 1, closing: maps, second_point_within_m: 0.18,
+           second_point_on_object: true}
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}

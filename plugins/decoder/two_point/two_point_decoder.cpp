@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <opencv2/imgproc.hpp>
+
 #include "fewgrasp/core/error.h"
 #include "robot_frame.h"
 
@@ -26,6 +28,9 @@ plugin::ParamSchema TwoPointDecoder::schema() {
            "look for p2 only this far from p1 (m; both lie on one object, e.g. 0.07 for a peg's tip); "
            "0 = anywhere in the image (the paper)")
       .range(0.0, 2.0);
+  s.flag("second_point_on_object", false,
+         "look for p2 only on the raised surface that p1 lies on in the depth image (objects touching p1's "
+         "count as one); false: depth is not used");
   return s;
 }
 
@@ -40,6 +45,7 @@ TwoPointDecoder::TwoPointDecoder(const plugin::Params& p) {
   o_.point_branch = p.get<int>("point_branch");
   o_.second_branch = p.get<int>("second_branch");
   o_.second_point_within_m = p.get<double>("second_point_within_m");
+  o_.second_point_on_object = p.get<bool>("second_point_on_object");
   if (o_.point_branch == o_.second_branch) {
     std::ostringstream s;
     s << "two_point decoder: point_branch = second_branch = " << o_.point_branch
@@ -100,6 +106,33 @@ double refinedBinOffset(double l, double c, double r) {
   return d < 0 ? std::clamp(0.5 * (l - r) / d, -0.5, 0.5) : 0.0;
 }
 
+cv::Mat raisedRegionAt(const RgbdImage& image, const Eigen::Vector2d& seed, double min_height_m) {
+  if (image.depth.empty()) return {};
+  cv::Mat raised(image.depth.size(), CV_8UC1, cv::Scalar(0));
+  for (int y = 0; y < image.depth.rows; ++y)
+    for (int x = 0; x < image.depth.cols; ++x) {
+      const float d = image.depth.at<float>(y, x);
+      if (d > 0 && image.camera.pixelToRobot(x, y, d).z() > min_height_m) raised.at<std::uint8_t>(y, x) = 1;
+    }
+  // Close single-pixel holes of a noisy sensor, so that one object stays one region.
+  cv::morphologyEx(raised, raised, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  cv::Mat labels;
+  cv::connectedComponents(raised, labels, 8, CV_32S);
+  // The seed's region, or the nearest one within 3 pixels (a seed on an object's edge).
+  const int u = int(std::lround(seed.x())), v = int(std::lround(seed.y()));
+  int label = 0;
+  double best = 1e9;
+  for (int dv = -3; dv <= 3; ++dv)
+    for (int du = -3; du <= 3; ++du) {
+      const int x = u + du, y = v + dv;
+      if (x < 0 || y < 0 || x >= labels.cols || y >= labels.rows || labels.at<int>(y, x) == 0) continue;
+      if (du * du + dv * dv < best) { best = du * du + dv * dv; label = labels.at<int>(y, x); }
+    }
+  if (label == 0) return {};
+  cv::Mat region = labels == label;
+  return region;
+}
+
 namespace {
 int argmaxAt(const GraspMaps& maps, int branch, int first, int count, cv::Point cell) {
   int best = 0;
@@ -135,6 +168,19 @@ std::vector<DecodedGrasp> TwoPointDecoder::decode(const GraspMaps& maps, const R
     for (int y = 0; y < second_conf.rows; ++y)
       for (int x = 0; x < second_conf.cols; ++x)
         if ((toPixel(cv::Point2d(x, y)) - p1).norm() > radius_px) second_conf.at<float>(y, x) = -1.0f;
+  }
+  if (o_.second_point_on_object) {
+    if (image.depth.empty())
+      throw UsageError("two_point decoder: second_point_on_object needs a depth image to find p1's object");
+    const cv::Mat region = raisedRegionAt(image, p1, 0.008);
+    if (region.empty()) return {};  // p1 on bare table: there is no object to grasp or to find p2 on
+    // A cell counts when any of its pixels lies on p1's object (a tip may end mid-cell).
+    for (int y = 0; y < second_conf.rows; ++y)
+      for (int x = 0; x < second_conf.cols; ++x) {
+        const cv::Rect cell(int(std::floor(x * cw)), int(std::floor(y * ch)), int(std::ceil(cw)), int(std::ceil(ch)));
+        if (cv::countNonZero(region(cell & cv::Rect(0, 0, region.cols, region.rows))) == 0)
+          second_conf.at<float>(y, x) = -1.0f;
+      }
   }
   const Peak b = findPeak(second_conf, o_.refine);
   if (a.confidence < o_.threshold || b.confidence < o_.threshold) return {};

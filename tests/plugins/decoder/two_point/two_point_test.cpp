@@ -125,6 +125,34 @@ TEST(TwoPoint, TheSecondPointIsSoughtNearTheFirstWhenAsked) {
   EXPECT_NEAR(*within[0].object_angle_deg, 0.0, 1.0);
 }
 
+TEST(TwoPoint, TheSecondPointIsSoughtOnTheFirstPointsObjectWhenAsked) {
+  // Table 0.70 m below the camera (robot z = 0); two 30 mm high objects, not touching:
+  // A under cells x 8..14 (p1 at 10 and its tip at 13), B under cells x 18..24.
+  RgbdImage im = test::flatImage(448, 500, 0.70f, cv::Scalar::all(100), test::CameraPose::LookingDown);
+  im.depth(cv::Rect(8 * 16, 8 * 16, 7 * 16, 4 * 16)).setTo(0.67f);
+  im.depth(cv::Rect(18 * 16, 8 * 16, 7 * 16, 4 * 16)).setTo(0.67f);
+  GraspMaps maps = emptyMaps(2);
+  addBlob(maps, 0, 10, 10, 0.95, 0, 0);
+  addBlob(maps, 1, 21, 10, 0.9, 0, 0);  // on B
+  addBlob(maps, 1, 13, 10, 0.6, 0, 0);  // A's tip
+  const auto x_of = [](double cell) { return (cell + 0.5) * 16 - 0.5; };
+  EXPECT_NEAR(TwoPointDecoder(TwoPointOptions{}).decode(maps, im)[0].second_point_px->x(), x_of(21), 4.0);
+  TwoPointOptions on_object;
+  on_object.second_point_on_object = true;
+  const auto out = TwoPointDecoder(on_object).decode(maps, im);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[0].second_point_px->x(), x_of(13), 4.0);
+  // p1 on bare table: no object, no grasp.
+  GraspMaps off = emptyMaps(2);
+  addBlob(off, 0, 4, 20, 0.95, 0, 0);
+  addBlob(off, 1, 21, 10, 0.9, 0, 0);
+  EXPECT_TRUE(TwoPointDecoder(on_object).decode(off, im).empty());
+  // Without depth it is misuse, not a silent fallback.
+  RgbdImage no_depth = im;
+  no_depth.depth = cv::Mat();
+  EXPECT_THROW(TwoPointDecoder(on_object).decode(maps, no_depth), UsageError);
+}
+
 TEST(TwoPoint, TheClosingAngleIsRefinedBetweenOrientationBins) {
   // Orientation scores at p1 shaped as a Gaussian over the angle (sigma 20 degrees) centred at
   // `true_deg`, which the log-parabola fit recovers exactly; 180-degree wrap included.
