@@ -63,6 +63,16 @@ cv::Mat confidenceMap(const GraspMaps& maps, int branch) {
   return 0.5 * (orient + width);
 }
 
+double parabolicPeakOffset(double l, double c, double r) {
+  if (l > 0 && c > 0 && r > 0) {
+    l = std::log(l);
+    c = std::log(c);
+    r = std::log(r);
+  }
+  const double d = l - 2 * c + r;
+  return d < 0 ? std::clamp(0.5 * (l - r) / d, -0.5, 0.5) : 0.0;
+}
+
 Peak findPeak(const cv::Mat& conf, bool refine) {
   Peak p;
   double best = 0;
@@ -72,20 +82,11 @@ Peak findPeak(const cv::Mat& conf, bool refine) {
   if (!refine) return p;
   // Three-point fit along each axis through the peak and its two neighbours: a parabola on
   // the logarithm (exact for a Gaussian blob) when all three are positive, else on the values.
-  const auto offset = [](double l, double c, double r) {
-    if (l > 0 && c > 0 && r > 0) {
-      l = std::log(l);
-      c = std::log(c);
-      r = std::log(r);
-    }
-    const double d = l - 2 * c + r;
-    return d < 0 ? std::clamp(0.5 * (l - r) / d, -0.5, 0.5) : 0.0;
-  };
   const int x = p.cell.x, y = p.cell.y;
   if (x > 0 && x + 1 < conf.cols)
-    p.refined.x += offset(conf.at<float>(y, x - 1), conf.at<float>(y, x), conf.at<float>(y, x + 1));
+    p.refined.x += parabolicPeakOffset(conf.at<float>(y, x - 1), conf.at<float>(y, x), conf.at<float>(y, x + 1));
   if (y > 0 && y + 1 < conf.rows)
-    p.refined.y += offset(conf.at<float>(y - 1, x), conf.at<float>(y, x), conf.at<float>(y + 1, x));
+    p.refined.y += parabolicPeakOffset(conf.at<float>(y - 1, x), conf.at<float>(y, x), conf.at<float>(y + 1, x));
   return p;
 }
 
@@ -93,17 +94,6 @@ double objectAngleDeg(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2) {
   double a = std::atan2(-(p2.y() - p1.y()), p2.x() - p1.x()) * 180.0 / M_PI;  // -v is "up"
   if (a < 0) a += 360.0;
   return a >= 360.0 ? 0.0 : a;
-}
-
-double refinedBinOffset(double l, double c, double r) {
-  // The same three-point fit as for positions: on the logarithm when all three are positive.
-  if (l > 0 && c > 0 && r > 0) {
-    l = std::log(l);
-    c = std::log(c);
-    r = std::log(r);
-  }
-  const double d = l - 2 * c + r;
-  return d < 0 ? std::clamp(0.5 * (l - r) / d, -0.5, 0.5) : 0.0;
 }
 
 cv::Mat raisedRegionAt(const RgbdImage& image, const Eigen::Vector2d& seed, double min_height_m) {
@@ -198,7 +188,7 @@ std::vector<DecodedGrasp> TwoPointDecoder::decode(const GraspMaps& maps, const R
     if (o_.refine_angle && n >= 3) {
       // Orientation bins wrap round: the neighbour of bin 0 is bin n - 1 (180 degrees on).
       const auto score = [&](int i) { return double(maps.branches[branch][(i + n) % n].at<float>(peak.cell)); };
-      const double offset = refinedBinOffset(score(bin - 1), score(bin), score(bin + 1));
+      const double offset = parabolicPeakOffset(score(bin - 1), score(bin), score(bin + 1));
       g.pixel.angle_deg = wrapGraspAngleDeg(maps.layout.orientationDeg(bin) + offset * 180.0 / n);
     }
     g.pixel.width_px = maps.layout.widthPx(argmaxAt(maps, branch, n, m, peak.cell));

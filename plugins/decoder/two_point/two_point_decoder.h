@@ -52,7 +52,7 @@ Peak findPeak(const cv::Mat& confidence, bool refine);
 
 /// Offset in [-0.5, 0.5] of a maximum from the middle of three equally spaced samples, by a
 /// parabola through them (on their logarithm when all are positive, exact for a Gaussian).
-double refinedBinOffset(double left, double centre, double right);
+double parabolicPeakOffset(double left, double centre, double right);
 
 /// Orientation of the vector p1 -> p2 in [0, 360): counter-clockwise from +u as seen.
 double objectAngleDeg(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2);
