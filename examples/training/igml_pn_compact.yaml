@@ -1,5 +1,5 @@
 # Meta-training of the compact IGML-PN (learns from positives and negatives during fast adaptation).
-# fewgrasp train examples/training/igml_pn_compact.yaml --threads 1
+# fewgrasp train examples/training/igml_pn_compact.yaml --threads 1     # 42 000 steps: 1 h 36 min on one core beside IGML-P (2026-12-16)
 # Paths are relative to this file. The dataset comes from
 # fewgrasp dataset generate examples/datasets/default.yaml --out build-igml/datasets/default
 seed: 1
@@ -21,7 +21,7 @@ policy:
     adaptive_nu: 0.0
 training:
   dataset: ../../build-igml/datasets/default
-  steps: 42000            # 40 001-42 000 on the dataset regenerated with symmetric labels (models/README.md)
+  steps: 42000            # the shipped igml_pn.pt is this run, in one go on the symmetric-label dataset (models/README.md)
   support_shots: 1
   query_per_task: 4
   tasks_per_step: 1
