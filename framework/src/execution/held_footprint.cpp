@@ -8,39 +8,39 @@
 
 namespace fewgrasp::execution {
 
-std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGrasp& pixel,
-                                           const InstanceGrasp& command, const FootprintOptions& o) {
-  const float centre_depth = view.depthAt(pixel.x, pixel.y);
-  const double depth_guess = centre_depth > 0 ? centre_depth : view.camera.depthOf(command.position);
-  const int r = std::max(1, int(std::ceil(view.camera.metresToPixels(o.max_radius_m, depth_guess))));
-  const int cu = int(std::lround(pixel.x)), cv_ = int(std::lround(pixel.y));
-  const cv::Rect roi = cv::Rect(cu - r, cv_ - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, view.width(), view.height());
+std::optional<RaisedSurface> raisedSurfaceAt(const RgbdImage& view, const Eigen::Vector2d& pixel, const cv::Rect& roi_in,
+                                             const FootprintOptions& o) {
+  const cv::Rect roi = roi_in & cv::Rect(0, 0, view.width(), view.height());
   if (roi.empty()) return std::nullopt;
+  const int cu = int(std::lround(pixel.x())), cv_ = int(std::lround(pixel.y()));
 
   // Heights above the table; anything not raised (or without depth) is pushed far below so
-  // that the fill, which follows small height steps only, cannot cross it.
+  // that the fill, which follows bounded height steps only, cannot cross it.
+  constexpr float kNotRaised = -1e9f;
+  RaisedSurface r;
+  r.roi = roi;
+  r.points.assign(std::size_t(roi.area()), Eigen::Vector3d::Zero());
   cv::Mat height(roi.size(), CV_32F);
-  std::vector<Eigen::Vector3d> point(std::size_t(roi.area()));
   for (int y = 0; y < roi.height; ++y)
     for (int x = 0; x < roi.width; ++x) {
       const float d = view.depth.at<float>(roi.y + y, roi.x + x);
-      float h = -1.0f;
+      float h = kNotRaised;
       if (d > 0) {
         const Eigen::Vector3d p = view.camera.pixelToRobot(roi.x + x, roi.y + y, d);
-        point[std::size_t(y * roi.width + x)] = p;
+        r.points[std::size_t(y * roi.width + x)] = p;
         if (p.z() >= o.min_height_m) h = float(p.z());
       }
       height.at<float>(y, x) = h;
     }
 
-  // The seed: the grasp pixel, or the nearest raised pixel (a grasp across a handle's gap).
+  // The seed: the pixel, or the nearest raised pixel (a grasp across a handle's gap).
   std::optional<cv::Point> seed;
   const int s = int(std::ceil(o.seed_search_px));
   double best = 1e18;
   for (int dy = -s; dy <= s; ++dy)
     for (int dx = -s; dx <= s; ++dx) {
       const int x = cu - roi.x + dx, y = cv_ - roi.y + dy;
-      if (x < 0 || y < 0 || x >= roi.width || y >= roi.height || height.at<float>(y, x) < 0) continue;
+      if (x < 0 || y < 0 || x >= roi.width || y >= roi.height || height.at<float>(y, x) == kNotRaised) continue;
       const double d2 = dx * dx + dy * dy;
       if (d2 <= o.seed_search_px * o.seed_search_px + 1e-9 && d2 < best) { best = d2; seed = cv::Point(x, y); }
     }
@@ -49,15 +49,28 @@ std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGr
   cv::Mat mask = cv::Mat::zeros(roi.height + 2, roi.width + 2, CV_8U);
   const auto step = cv::Scalar(o.max_step_m);
   cv::floodFill(height, mask, *seed, cv::Scalar(), nullptr, step, step, 4 | cv::FLOODFILL_MASK_ONLY | (1 << 8));
+  r.mask = mask(cv::Rect(1, 1, roi.width, roi.height)).clone();
+  return r;
+}
+
+std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGrasp& pixel,
+                                           const InstanceGrasp& command, const FootprintOptions& o) {
+  const float centre_depth = view.depthAt(pixel.x, pixel.y);
+  const double depth_guess = centre_depth > 0 ? centre_depth : view.camera.depthOf(command.position);
+  const int r = std::max(1, int(std::ceil(view.camera.metresToPixels(o.max_radius_m, depth_guess))));
+  const int cu = int(std::lround(pixel.x)), cv_ = int(std::lround(pixel.y));
+  const auto surface =
+      raisedSurfaceAt(view, Eigen::Vector2d(pixel.x, pixel.y), cv::Rect(cu - r, cv_ - r, 2 * r + 1, 2 * r + 1), o);
+  if (!surface) return std::nullopt;
 
   // Centroid and radius of the filled pixels' robot-frame positions, within the search circle.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> xy;
   const Eigen::Vector2d tcp = command.position.head<2>();
-  for (int y = 0; y < roi.height; ++y)
-    for (int x = 0; x < roi.width; ++x) {
-      if (!mask.at<uchar>(y + 1, x + 1)) continue;
-      const Eigen::Vector2d p = point[std::size_t(y * roi.width + x)].head<2>();
+  for (int y = 0; y < surface->roi.height; ++y)
+    for (int x = 0; x < surface->roi.width; ++x) {
+      if (!surface->mask.at<uchar>(y, x)) continue;
+      const Eigen::Vector2d p = surface->points[std::size_t(y * surface->roi.width + x)].head<2>();
       if ((p - tcp).norm() > o.max_radius_m) continue;
       xy.push_back(p);
       sum += p;

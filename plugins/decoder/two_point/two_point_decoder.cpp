@@ -4,9 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include <opencv2/imgproc.hpp>
-
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/execution/held_footprint.h"
 #include "robot_frame.h"
 
 namespace fewgrasp::two_point {
@@ -96,33 +95,6 @@ double objectAngleDeg(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2) {
   return a >= 360.0 ? 0.0 : a;
 }
 
-cv::Mat raisedRegionAt(const RgbdImage& image, const Eigen::Vector2d& seed, double min_height_m) {
-  if (image.depth.empty()) return {};
-  cv::Mat raised(image.depth.size(), CV_8UC1, cv::Scalar(0));
-  for (int y = 0; y < image.depth.rows; ++y)
-    for (int x = 0; x < image.depth.cols; ++x) {
-      const float d = image.depth.at<float>(y, x);
-      if (d > 0 && image.camera.pixelToRobot(x, y, d).z() > min_height_m) raised.at<std::uint8_t>(y, x) = 1;
-    }
-  // Close single-pixel holes of a noisy sensor, so that one object stays one region.
-  cv::morphologyEx(raised, raised, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-  cv::Mat labels;
-  cv::connectedComponents(raised, labels, 8, CV_32S);
-  // The seed's region, or the nearest one within 3 pixels (a seed on an object's edge).
-  const int u = int(std::lround(seed.x())), v = int(std::lround(seed.y()));
-  int label = 0;
-  double best = 1e9;
-  for (int dv = -3; dv <= 3; ++dv)
-    for (int du = -3; du <= 3; ++du) {
-      const int x = u + du, y = v + dv;
-      if (x < 0 || y < 0 || x >= labels.cols || y >= labels.rows || labels.at<int>(y, x) == 0) continue;
-      if (du * du + dv * dv < best) { best = du * du + dv * dv; label = labels.at<int>(y, x); }
-    }
-  if (label == 0) return {};
-  cv::Mat region = labels == label;
-  return region;
-}
-
 namespace {
 int argmaxAt(const GraspMaps& maps, int branch, int first, int count, cv::Point cell) {
   int best = 0;
@@ -162,8 +134,15 @@ std::vector<DecodedGrasp> TwoPointDecoder::decode(const GraspMaps& maps, const R
   if (o_.second_point_on_object) {
     if (image.depth.empty())
       throw UsageError("two_point decoder: second_point_on_object needs a depth image to find p1's object");
-    const cv::Mat region = raisedRegionAt(image, p1, 0.008);
-    if (region.empty()) return {};  // p1 on bare table: there is no object to grasp or to find p2 on
+    // Every raised pixel connected to p1, whatever the height steps between (a bottle's neck
+    // is far lower than its body): objects touching p1's count as one.
+    execution::FootprintOptions surface;
+    surface.min_height_m = 0.008;
+    surface.max_step_m = 10.0;
+    surface.seed_search_px = 3.0;
+    const auto on = execution::raisedSurfaceAt(image, p1, cv::Rect(0, 0, image.width(), image.height()), surface);
+    if (!on) return {};  // p1 on bare table: there is no object to grasp or to find p2 on
+    const cv::Mat& region = on->mask;
     // A cell counts when any of its pixels lies on p1's object (a tip may end mid-cell).
     for (int y = 0; y < second_conf.rows; ++y)
       for (int x = 0; x < second_conf.cols; ++x) {

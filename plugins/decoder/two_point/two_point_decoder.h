@@ -29,14 +29,11 @@ struct TwoPointOptions {
   /// lie on one object; 0 searches the whole image, as the paper's independent argmax does.
   double second_point_within_m = 0.0;
   /// p2 is looked for only on the raised surface (over 8 mm above the table in the depth
-  /// image) connected to p1; objects touching p1's object count as part of it.
+  /// image) connected to p1 (execution::raisedSurfaceAt); objects touching p1's object count
+  /// as part of it.
   bool second_point_on_object = false;
 };
 
-/// The pixels (CV_8UC1, 255) of the raised surface more than `min_height_m` above the table
-/// that is connected to `seed`, or to the nearest raised pixel within 3 px of it; empty when
-/// there is none or the image has no depth.
-cv::Mat raisedRegionAt(const RgbdImage& image, const Eigen::Vector2d& seed, double min_height_m);
 
 /// The paper's confidence map of one branch: the mean of the per-cell maximum over the
 /// orientation maps and the per-cell maximum over the width maps.

@@ -8,7 +8,10 @@
 /// object over the box's wall.
 #include <optional>
 
+#include <vector>
+
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 #include "fewgrasp/core/grasp.h"
 #include "fewgrasp/core/rgbd_image.h"
@@ -22,6 +25,20 @@ struct FootprintOptions {
   double max_radius_m = 0.12;   ///< nothing further than this from the grasp point is searched
   double seed_search_px = 4.0;  ///< grasp pixel on a gap (a mug's handle): start at the nearest raised pixel
 };
+
+/// The raised surface connected to a pixel, cut out of a region of the depth image.
+struct RaisedSurface {
+  cv::Rect roi;                         ///< the image region searched
+  cv::Mat mask;                         ///< CV_8UC1 over `roi`: nonzero on the surface
+  std::vector<Eigen::Vector3d> points;  ///< robot-frame point of each `roi` pixel (row-major; zero without depth)
+};
+
+/// Fills, from `pixel` (or the nearest raised pixel within `options.seed_search_px`), the
+/// pixels of `roi` at least `options.min_height_m` above the table whose neighbours differ in
+/// height by at most `options.max_step_m`. nullopt when `roi` is empty or no raised pixel is
+/// near `pixel`. `options.max_radius_m` is not used here (the caller chooses `roi`).
+std::optional<RaisedSurface> raisedSurfaceAt(const RgbdImage& view, const Eigen::Vector2d& pixel, const cv::Rect& roi,
+                                             const FootprintOptions& options);
 
 /// The footprint of the object under a grasp, in the gripper's frame at the moment of grasping
 /// (x along the grasp's yaw, y to its left; origin at the tool centre point).
