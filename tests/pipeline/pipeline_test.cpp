@@ -5,6 +5,7 @@
 
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/pipeline/pipeline.h"
+#include "fewgrasp/pipeline/report.h"
 
 namespace fs = std::filesystem;
 using namespace fewgrasp;
@@ -87,6 +88,23 @@ TEST(Pipeline, RunsEndToEndThroughPluginsAndWritesTheReport) {
   EXPECT_EQ(r.summary[0], (std::pair<std::string, std::string>{"found so far", "4/4"}));
   EXPECT_THAT(md, HasSubstr("| found so far | 4/4 |"));
   fs::remove_all(s.output);
+}
+
+TEST(Report, ARunStartsWithoutTheFiguresOfAnEarlierRun) {
+  const fs::path dir = fs::temp_directory_path() / "fewgrasp_report_stale";
+  fs::remove_all(dir);
+  {
+    Report earlier(dir);
+    earlier.addFigure("pick_e000_03", cv::Mat(4, 4, CV_8UC3, cv::Scalar::all(0)));
+  }
+  writeTextAtomically(dir / "notes.txt", "kept");
+  ASSERT_TRUE(fs::exists(dir / "figures" / "pick_e000_03.png"));
+  Report now(dir);
+  EXPECT_FALSE(fs::exists(dir / "figures" / "pick_e000_03.png"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // only figures/ belongs to the report as a whole
+  now.addFigure("pick_e000_00", cv::Mat(4, 4, CV_8UC3, cv::Scalar::all(0)));
+  EXPECT_TRUE(fs::exists(dir / "figures" / "pick_e000_00.png"));
+  fs::remove_all(dir);
 }
 
 TEST(Pipeline, SameSeedSameResults) {

@@ -4,7 +4,11 @@
 
 namespace fewgrasp {
 
-Report::Report(std::filesystem::path output_dir) : dir_(std::move(output_dir)) {}
+Report::Report(std::filesystem::path output_dir) : dir_(std::move(output_dir)) {
+  // Frames of an earlier run into the same folder would sit beside this run's under the same
+  // names (pick_e004_03.png from a run that made more attempts) and mislead whoever looks.
+  std::filesystem::remove_all(dir_ / "figures");
+}
 
 std::filesystem::path Report::addFigure(const std::string& name, const cv::Mat& rgb) {
   const auto path = dir_ / "figures" / (name + ".png");

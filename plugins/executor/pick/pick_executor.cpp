@@ -200,6 +200,8 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
                    ? fmt::format("no container grasp at or above the container threshold {:.2f}", container_threshold_)
                    : fmt::format("none of the {} container grasps at or above {:.2f} shows a container interior",
                                  seen.candidates, container_threshold_);
+        // A frame of why it stopped: the grasp it would have made and the best container grasp.
+        frame(per.view, *g, kColourTarget, "stopped: " + stop, mark);
         --tally.tries;
         break;
       }

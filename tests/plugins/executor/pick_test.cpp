@@ -140,6 +140,8 @@ TEST(PickExecutor, TheContainerIsFoundAtTheFirstContainerGraspWhoseDepthShowsAnI
   EXPECT_NE(strict.result.message.find("none of the 1 container grasps at or above 0.50 shows a container interior"),
             std::string::npos)
       << strict.result.message;
+  // The stop has a frame of its own (the grasp it would have made, the container grasp it tried).
+  EXPECT_TRUE(std::filesystem::exists(strict.dir / "figures" / "pick_e000_00.png"));
 }
 
 TEST(PickExecutor, APhysicalFailureIsCountedByCauseAndNotRepeatedOnTheSameSpot) {

@@ -12,6 +12,8 @@ namespace fewgrasp {
 /// Collects what a run produces in its output folder; every file is written atomically.
 class Report {
  public:
+  /// Starts a run's output in `output_dir`; the figures/ folder an earlier run left there is
+  /// removed (the other files are replaced when this run writes them).
   explicit Report(std::filesystem::path output_dir);
   const std::filesystem::path& outputDir() const { return dir_; }
   /// Writes figures/<name>.png (RGB order) and remembers it for the report; returns the path.
