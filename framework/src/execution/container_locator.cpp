@@ -22,7 +22,6 @@ class HeightProfile {
       if (auto z = surfaceHeight(view, q.x(), q.y(), 2.0)) h_[std::size_t(k + K)] = *z;
     }
   }
-  int reach() const { return K_; }
   double at(int k) const { return h_[std::size_t(k + K_)]; }
   /// The first k from `start` in steps of `side` (±1) whose surface is at least `level` high;
   /// nullopt when the line ends or passes an unknown height first.

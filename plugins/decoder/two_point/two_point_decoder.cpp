@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "fewgrasp/core/error.h"
@@ -121,16 +122,15 @@ std::vector<DecodedGrasp> TwoPointDecoder::decode(const GraspMaps& maps, const R
   const Peak a = findPeak(confidenceMap(maps, o_.point_branch), o_.refine);
   const Eigen::Vector2d p1 = toPixel(a.refined);
   cv::Mat second_conf = confidenceMap(maps, o_.second_branch);
+  // Where p2 may be: within second_point_within_m of p1, on p1's raised surface, or anywhere.
+  double radius_px = std::numeric_limits<double>::infinity();
   if (o_.second_point_within_m > 0) {
     const double depth = quality_peaks::depthUnder(image, p1.x(), p1.y());
     if (!(depth > 0))
       throw UsageError("two_point decoder: second_point_within_m needs a depth image to turn metres into pixels");
-    const double radius_px = image.camera.metresToPixels(o_.second_point_within_m, depth);
-    // Cells farther away cannot win: -1 is below every sigmoid confidence.
-    for (int y = 0; y < second_conf.rows; ++y)
-      for (int x = 0; x < second_conf.cols; ++x)
-        if ((toPixel(cv::Point2d(x, y)) - p1).norm() > radius_px) second_conf.at<float>(y, x) = -1.0f;
+    radius_px = image.camera.metresToPixels(o_.second_point_within_m, depth);
   }
+  std::optional<execution::RaisedSurface> on;
   if (o_.second_point_on_object) {
     if (image.depth.empty())
       throw UsageError("two_point decoder: second_point_on_object needs a depth image to find p1's object");
@@ -140,17 +140,19 @@ std::vector<DecodedGrasp> TwoPointDecoder::decode(const GraspMaps& maps, const R
     surface.min_height_m = 0.008;
     surface.max_step_m = 10.0;
     surface.seed_search_px = 3.0;
-    const auto on = execution::raisedSurfaceAt(image, p1, cv::Rect(0, 0, image.width(), image.height()), surface);
+    on = execution::raisedSurfaceAt(image, p1, cv::Rect(0, 0, image.width(), image.height()), surface);
     if (!on) return {};  // p1 on bare table: there is no object to grasp or to find p2 on
-    const cv::Mat& region = on->mask;
-    // A cell counts when any of its pixels lies on p1's object (a tip may end mid-cell).
-    for (int y = 0; y < second_conf.rows; ++y)
-      for (int x = 0; x < second_conf.cols; ++x) {
-        const cv::Rect cell(int(std::floor(x * cw)), int(std::floor(y * ch)), int(std::ceil(cw)), int(std::ceil(ch)));
-        if (cv::countNonZero(region(cell & cv::Rect(0, 0, region.cols, region.rows))) == 0)
-          second_conf.at<float>(y, x) = -1.0f;
-      }
   }
+  for (int y = 0; y < second_conf.rows; ++y)
+    for (int x = 0; x < second_conf.cols; ++x) {
+      bool allowed = (toPixel(cv::Point2d(x, y)) - p1).norm() <= radius_px;
+      if (allowed && on) {
+        // A cell counts when any of its pixels lies on p1's object (a tip may end mid-cell).
+        const cv::Rect cell(int(std::floor(x * cw)), int(std::floor(y * ch)), int(std::ceil(cw)), int(std::ceil(ch)));
+        allowed = cv::countNonZero(on->mask(cell & cv::Rect(0, 0, on->mask.cols, on->mask.rows))) > 0;
+      }
+      if (!allowed) second_conf.at<float>(y, x) = -1.0f;  // below every sigmoid confidence
+    }
   const Peak b = findPeak(second_conf, o_.refine);
   if (a.confidence < o_.threshold || b.confidence < o_.threshold) return {};
   const Eigen::Vector2d p2 = toPixel(b.refined);
