@@ -28,6 +28,8 @@ plugin::ParamSchema UprightPlaceExecutor::schema() {
   s.number("grip_force_n", 60.0, "squeezing force of each finger pad (N)").range(1.0, 1000.0);
   s.number("finger_depth_m", 0.03, "finger tips go at most this far below the surface at the grasp point").range(0.0, 0.1);
   s.number("opening_margin_m", 0.01, "open this much wider than the decoded width").range(0.0, 0.05);
+  s.flag("widen_to_clear", true,
+         "open wider (within the stroke) where the depth image shows surface under a finger above the finger tips");
   return s;
 }
 
@@ -42,6 +44,7 @@ UprightPlaceExecutor::UprightPlaceExecutor(const plugin::Params& p)
   gripper_.grip_force_n = p.get<double>("grip_force_n");
   command_.finger_depth_m = p.get<double>("finger_depth_m");
   command_.opening_margin_m = p.get<double>("opening_margin_m");
+  command_.widen_to_clear = p.get<bool>("widen_to_clear");
 }
 
 EpisodeResult UprightPlaceExecutor::run(ExecutionContext& ctx) {

@@ -145,14 +145,27 @@ TEST(PickExecutor, TheContainerIsFoundAtTheFirstContainerGraspWhoseDepthShowsAnI
 }
 
 TEST(PickExecutor, APhysicalFailureIsCountedByCauseAndNotRepeatedOnTheSameSpot) {
-  // Decoded too narrow for the block: the fingers land on it (and the margin does not help).
+  // Decoded too narrow for the block: the fingers land on it (neither the margin nor the
+  // widening to clear it is on).
   DecodedGrasp narrow = targetGrasp();
   narrow.robot.width_m = 0.015;
-  const PickRun r = runPick({narrow, boxGrasp()}, nullptr, params({{"opening_margin_m", 0.0}}), "narrow");
+  const PickRun r = runPick({narrow, boxGrasp()}, nullptr,
+                            params({{"opening_margin_m", 0.0}, {"widen_to_clear", false}}), "narrow");
   EXPECT_FALSE(r.result.success);
   EXPECT_EQ(metric(r.result, "grasp_too_narrow"), 1);
   EXPECT_EQ(metric(r.result, "attempts"), 1);  // excluded afterwards: nothing else to try
   EXPECT_EQ(r.env->scene().find("target"), 0);
+}
+
+TEST(PickExecutor, AnOpeningTooNarrowForTheObjectIsWidenedFromTheDepthImage) {
+  // The same too-narrow grasp: by default the depth image shows the block under the fingers,
+  // the gripper opens wider and the block is held.
+  DecodedGrasp narrow = targetGrasp();
+  narrow.robot.width_m = 0.015;
+  const PickRun r = runPick({narrow, boxGrasp()}, nullptr, params({{"opening_margin_m", 0.0}}), "widened");
+  EXPECT_EQ(metric(r.result, "grasp_too_narrow"), -1) << r.result.message;  // no such outcome at all
+  EXPECT_EQ(metric(r.result, "grasp_held"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "true_picks"), 1) << r.result.message;
 }
 
 TEST(PickExecutor, IdenticalCopiesAreEachCountedAndTheEpisodeEndsWhenAllArePlaced) {

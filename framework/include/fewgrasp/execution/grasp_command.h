@@ -15,7 +15,22 @@ struct CommandOptions {
   double min_tip_m = 0.003;        ///< ... and never closer to the table than this
   double opening_margin_m = 0.01;  ///< open this much wider than the decoded width (within the stroke)
   double depth_search_px = 6.0;    ///< where depth has no reading, use the nearest one within this radius
+  /// Open wider where the depth image shows surface under a finger's footprint higher than the
+  /// finger tips (the finger would come down on the object): up to the stroke, else unchanged.
+  bool widen_to_clear = true;
+  double finger_clearance_m = 0.002;  ///< surface at most this much above the tips counts as clear
+  /// The footprint checked is the finger's grown by this on every side: a planner that models
+  /// the scene from the same depth image in cells (ompl_ur5: 5 mm) sees surface that far off.
+  double finger_margin_m = 0.005;
 };
+
+/// The smallest opening, at least `cmd.width_m`, at which neither finger's footprint (its
+/// thickness along the closing direction, its width across, both grown by `margin_m` on each
+/// side) covers surface seen in `view` higher than `clearance_m` above the tips
+/// (`cmd.position.z()`). The TCP stays where it is. nullopt when no opening within the stroke
+/// clears both fingers.
+std::optional<double> clearOpening(const RgbdImage& view, const InstanceGrasp& cmd, const GripperModel& gripper,
+                                   double clearance_m, double margin_m = 0);
 
 /// Height above the table (robot z) of the surface seen at pixel (u, v): from the depth
 /// reading there, or the nearest valid one within `search_px`; nullopt if there is none.
@@ -23,7 +38,8 @@ std::optional<double> surfaceHeight(const RgbdImage& view, double u, double v, d
 
 /// The TCP command for a decoded grasp: the decoded robot position and yaw, the finger tips
 /// at graspTipHeight() of the surface seen at the grasp pixel, the opening widened by the
-/// margin and clamped to the stroke. nullopt if the depth image has no reading near it.
+/// margin and clamped to the stroke, then (with `widen_to_clear`) to clearOpening() where that
+/// exists. nullopt if the depth image has no reading near it.
 std::optional<InstanceGrasp> graspCommand(const DecodedGrasp& grasp, const RgbdImage& view,
                                           const GripperModel& gripper, const CommandOptions& options);
 

@@ -1,0 +1,112 @@
+// clearOpening / graspCommand: the opening widens until the fingers come down beside the
+// object seen in the depth image, not on it.
+#include "fewgrasp/execution/grasp_command.h"
+
+#include <gtest/gtest.h>
+
+#include "fewgrasp/world/renderer.h"
+#include "test_objects.h"
+
+namespace fewgrasp::execution {
+namespace {
+
+using test::block;
+
+// A top-down command at the middle of the block at `pose`, closing along the block's y axis,
+// finger tips `tip_z` above the table.
+InstanceGrasp acrossY(const world::Pose2& pose, double width_m, double tip_z) {
+  InstanceGrasp g;
+  g.position = pose.toRobot({0, 0}, tip_z);
+  g.yaw_rad = pose.yaw_rad + M_PI / 2;
+  g.width_m = width_m;
+  return g;
+}
+
+RgbdImage viewOf(const world::Scene& s) { return world::Renderer(world::defaultCamera()).render(s).image; }
+
+TEST(ClearOpening, ANarrowOpeningOverABlockWidensToJustBeyondIt) {
+  world::Scene s;
+  const world::Pose2 pose{0.48, 0.03, 0.5, 0.0};
+  s.add(block("b", 0.10, 0.04, 0.03), pose);  // 40 mm along the closing direction
+  const auto opening = clearOpening(viewOf(s), acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.0);
+  ASSERT_TRUE(opening);
+  // The top face seen from above is the block's 40 mm (its walls add a little at the image's
+  // edge of view); the pads must not come down on it.
+  EXPECT_GE(*opening, 0.040);
+  EXPECT_LE(*opening, 0.046);
+}
+
+TEST(ClearOpening, TheMarginKeepsThatMuchMoreOnEachSide) {
+  world::Scene s;
+  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
+  s.add(block("b", 0.10, 0.04, 0.03), pose);
+  const RgbdImage view = viewOf(s);
+  const auto bare = clearOpening(view, acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.0);
+  const auto kept = clearOpening(view, acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.005);
+  ASSERT_TRUE(bare && kept);
+  EXPECT_NEAR(*kept - *bare, 0.010, 0.002);
+}
+
+TEST(ClearOpening, AnOpeningThatAlreadyClearsIsKept) {
+  world::Scene s;
+  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
+  s.add(block("b", 0.10, 0.04, 0.03), pose);
+  const auto opening = clearOpening(viewOf(s), acrossY(pose, 0.06, 0.01), GripperModel{}, 0.002, 0.0);
+  ASSERT_TRUE(opening);
+  EXPECT_DOUBLE_EQ(*opening, 0.06);
+}
+
+TEST(ClearOpening, SurfaceBelowTheTipsDoesNotBlock) {
+  world::Scene s;
+  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
+  s.add(block("b", 0.10, 0.04, 0.03), pose);
+  // Tips 35 mm up: above the 30 mm block, nothing is in the fingers' way.
+  const auto opening = clearOpening(viewOf(s), acrossY(pose, 0.02, 0.035), GripperModel{}, 0.002, 0.0);
+  ASSERT_TRUE(opening);
+  EXPECT_DOUBLE_EQ(*opening, 0.02);
+}
+
+TEST(ClearOpening, AnObjectWiderThanTheStrokeHasNoClearOpening) {
+  world::Scene s;
+  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
+  s.add(block("b", 0.10, 0.10, 0.03), pose);  // 100 mm, the stroke is 85 mm
+  EXPECT_FALSE(clearOpening(viewOf(s), acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.0));
+}
+
+TEST(ClearOpening, ANeighbourUnderAWidenedFingerPushesItFurther) {
+  world::Scene s;
+  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
+  s.add(block("b", 0.10, 0.03, 0.03), pose);
+  // A 6 mm strip 4 mm beside the block on the +y side: the finger (9 mm thick) does not fit
+  // in the gap and must go beyond the strip.
+  s.add(block("strip", 0.10, 0.006, 0.02), {0.45, 0.015 + 0.004 + 0.003, 0.0, 0.0});
+  const auto opening = clearOpening(viewOf(s), acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.0);
+  ASSERT_TRUE(opening);
+  // Beyond the strip's far edge, 25 mm out (a pixel, about a millimetre, either way).
+  EXPECT_GE(*opening, 0.048);
+  EXPECT_LE(*opening, 0.058);
+}
+
+TEST(GraspCommand, WidensOnlyWhenAskedTo) {
+  world::Scene s;
+  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
+  s.add(block("b", 0.10, 0.04, 0.03), pose);
+  const RgbdImage view = viewOf(s);
+  DecodedGrasp d;
+  d.robot = acrossY(pose, 0.02, 0.03);
+  const Eigen::Vector2d px = view.camera.robotToPixel(d.robot.position);
+  d.pixel.x = px.x();
+  d.pixel.y = px.y();
+  CommandOptions o;
+  o.widen_to_clear = false;
+  const auto plain = graspCommand(d, view, GripperModel{}, o);
+  ASSERT_TRUE(plain);
+  EXPECT_NEAR(plain->width_m, 0.02 + o.opening_margin_m, 1e-12);
+  o.widen_to_clear = true;
+  const auto widened = graspCommand(d, view, GripperModel{}, o);
+  ASSERT_TRUE(widened);
+  EXPECT_GE(widened->width_m, 0.040 + 2 * o.finger_margin_m);
+}
+
+}  // namespace
+}  // namespace fewgrasp::execution
