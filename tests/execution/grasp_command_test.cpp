@@ -24,11 +24,18 @@ InstanceGrasp acrossY(const world::Pose2& pose, double width_m, double tip_z) {
 
 RgbdImage viewOf(const world::Scene& s) { return world::Renderer(world::defaultCamera()).render(s).image; }
 
-TEST(ClearOpening, ANarrowOpeningOverABlockWidensToJustBeyondIt) {
+// The view of one 100 mm long, 30 mm high block at `pose`, `across_m` along the closing direction.
+RgbdImage blockView(const world::Pose2& pose, double across_m) {
   world::Scene s;
-  const world::Pose2 pose{0.48, 0.03, 0.5, 0.0};
-  s.add(block("b", 0.10, 0.04, 0.03), pose);  // 40 mm along the closing direction
-  const auto opening = clearOpening(viewOf(s), acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.0);
+  s.add(block("b", 0.10, across_m, 0.03), pose);
+  return viewOf(s);
+}
+
+const world::Pose2 kMiddle{0.45, 0.0, 0.0, 0.0};
+
+TEST(ClearOpening, ANarrowOpeningOverABlockWidensToJustBeyondIt) {
+  const world::Pose2 pose{0.48, 0.03, 0.5, 0.0};  // turned: the footprint is not axis-aligned
+  const auto opening = clearOpening(blockView(pose, 0.04), acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.0);
   ASSERT_TRUE(opening);
   // The top face seen from above is the block's 40 mm (its walls add a little at the image's
   // edge of view); the pads must not come down on it.
@@ -37,10 +44,8 @@ TEST(ClearOpening, ANarrowOpeningOverABlockWidensToJustBeyondIt) {
 }
 
 TEST(ClearOpening, TheMarginKeepsThatMuchMoreOnEachSide) {
-  world::Scene s;
-  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
-  s.add(block("b", 0.10, 0.04, 0.03), pose);
-  const RgbdImage view = viewOf(s);
+  const world::Pose2 pose = kMiddle;
+  const RgbdImage view = blockView(pose, 0.04);
   const auto bare = clearOpening(view, acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.0);
   const auto kept = clearOpening(view, acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.005);
   ASSERT_TRUE(bare && kept);
@@ -48,29 +53,23 @@ TEST(ClearOpening, TheMarginKeepsThatMuchMoreOnEachSide) {
 }
 
 TEST(ClearOpening, AnOpeningThatAlreadyClearsIsKept) {
-  world::Scene s;
-  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
-  s.add(block("b", 0.10, 0.04, 0.03), pose);
-  const auto opening = clearOpening(viewOf(s), acrossY(pose, 0.06, 0.01), GripperModel{}, 0.002, 0.0);
+  const world::Pose2 pose = kMiddle;
+  const auto opening = clearOpening(blockView(pose, 0.04), acrossY(pose, 0.06, 0.01), GripperModel{}, 0.002, 0.0);
   ASSERT_TRUE(opening);
   EXPECT_DOUBLE_EQ(*opening, 0.06);
 }
 
 TEST(ClearOpening, SurfaceBelowTheTipsDoesNotBlock) {
-  world::Scene s;
-  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
-  s.add(block("b", 0.10, 0.04, 0.03), pose);
+  const world::Pose2 pose = kMiddle;
   // Tips 35 mm up: above the 30 mm block, nothing is in the fingers' way.
-  const auto opening = clearOpening(viewOf(s), acrossY(pose, 0.02, 0.035), GripperModel{}, 0.002, 0.0);
+  const auto opening = clearOpening(blockView(pose, 0.04), acrossY(pose, 0.02, 0.035), GripperModel{}, 0.002, 0.0);
   ASSERT_TRUE(opening);
   EXPECT_DOUBLE_EQ(*opening, 0.02);
 }
 
 TEST(ClearOpening, AnObjectWiderThanTheStrokeHasNoClearOpening) {
-  world::Scene s;
-  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
-  s.add(block("b", 0.10, 0.10, 0.03), pose);  // 100 mm, the stroke is 85 mm
-  EXPECT_FALSE(clearOpening(viewOf(s), acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.0));
+  // 100 mm across, the stroke is 85 mm.
+  EXPECT_FALSE(clearOpening(blockView(kMiddle, 0.10), acrossY(kMiddle, 0.02, 0.01), GripperModel{}, 0.002, 0.0));
 }
 
 TEST(ClearOpening, ANeighbourUnderAWidenedFingerPushesItFurther) {
@@ -88,10 +87,8 @@ TEST(ClearOpening, ANeighbourUnderAWidenedFingerPushesItFurther) {
 }
 
 TEST(GraspCommand, WidensOnlyWhenAskedTo) {
-  world::Scene s;
-  const world::Pose2 pose{0.45, 0.0, 0.0, 0.0};
-  s.add(block("b", 0.10, 0.04, 0.03), pose);
-  const RgbdImage view = viewOf(s);
+  const world::Pose2 pose = kMiddle;
+  const RgbdImage view = blockView(pose, 0.04);
   DecodedGrasp d;
   d.robot = acrossY(pose, 0.02, 0.03);
   const Eigen::Vector2d px = view.camera.robotToPixel(d.robot.position);
