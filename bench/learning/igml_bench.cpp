@@ -1,5 +1,5 @@
 // IGML speed on this machine (issue 4 targets: compact 5-shot adaptation <= 1 s, prediction
-// <= 50 ms per 448 x 448 image; ResNet-50-40 forward and one adaptation step measured).
+// <= 50 ms per 448 x 448 image, one pass and with the eight-view test-time augmentation; ResNet-50-40 forward and one adaptation step measured).
 // Threads: FEWGRASP_BENCH_THREADS (default 1, the setting used while others share the machine).
 #include <cstdlib>
 
@@ -8,6 +8,7 @@
 #include <torch/utils.h>
 
 #include "fewgrasp/learning/seed.h"
+#include "dihedral_average.h"
 #include "labels.h"
 #include "maml.h"
 #include "network.h"
@@ -54,6 +55,20 @@ void Predict(benchmark::State& state, const std::string& backbone) {
   state.counters["params_M"] = double(net.parameterCount()) / 1e6;
 }
 
+// Prediction with the policy's default test-time augmentation: eight turned and mirrored passes.
+void PredictDihedral(benchmark::State& state, const std::string& backbone) {
+  learning::setTorchThreads(threads());
+  torch::manual_seed(0);
+  Network net(config(backbone));
+  const auto w = net.initialWeights();
+  const torch::Tensor x = torch::rand({1, 4, 448, 448});
+  const PrimitiveChannels layout{net.config().branches, 6, 3};
+  torch::NoGradGuard g;
+  const auto once = [&](const torch::Tensor& in) { return torch::sigmoid(net.forward(in, w)); };
+  const bool one_batch = state.range(0) != 0;
+  for (auto _ : state) benchmark::DoNotOptimize(dihedralAverage(x, layout, once, one_batch).sum().item<float>());
+}
+
 void Adapt(benchmark::State& state, const std::string& backbone) {
   learning::setTorchThreads(threads());
   const int shots = int(state.range(0));
@@ -85,6 +100,7 @@ void MetaStep(benchmark::State& state, const std::string& backbone, bool second_
 }  // namespace
 
 BENCHMARK_CAPTURE(Predict, compact, std::string("compact"))->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(PredictDihedral, compact, std::string("compact"))->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(Adapt, compact, std::string("compact"))->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(MetaStep, compact_second_order, std::string("compact"), true)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(MetaStep, compact_first_order, std::string("compact"), false)->Unit(benchmark::kMillisecond)->MinTime(3.0);

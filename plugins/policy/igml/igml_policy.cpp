@@ -6,6 +6,7 @@
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/learning/seed.h"
 #include "fewgrasp/learning/tensor.h"
+#include "dihedral_average.h"
 
 namespace fewgrasp::igml {
 
@@ -24,6 +25,12 @@ plugin::ParamSchema IgmlPolicy::schema(Variant variant) {
   s.number("adaptive_kappa", variant == Variant::P ? 0.0 : 0.09, "adaptive loss weight of label 0 (κ; 0 = learn from positives only)").atLeast(0);
   s.number("adaptive_alpha", 9.0, "adaptive loss weight of label 1 (α)").atLeast(0);
   s.number("adaptive_nu", 0.0, "adaptive loss weight of label -1 (ν; 0 in the paper)").atLeast(0);
+  // Why on by default: the same shipped models gain 11 examples of 180 on the held-out
+  // examples of the training tasks, and Test Set 1 N / D by 7 to 12 points (docs/RESULTS.md).
+  s.text("test_time_augmentation", std::string("dihedral"),
+         "dihedral: predict each query also turned and mirrored (the 8 symmetries of the square, 8x the cost) and "
+         "average the maps mapped back; none: one pass, as the paper")
+      .oneOf({"none", "dihedral"});
   s.integer("threads", 1, "torch threads").range(1, 64);
   s.integer("init_seed", 0, "seed of the initial weights when no checkpoint is given").atLeast(0);
   return s;
@@ -43,6 +50,7 @@ IgmlPolicy::IgmlPolicy(const plugin::Params& p, Variant variant) : variant_(vari
   inner_.lr = p.get<double>("inner_lr");
   inner_.scope = p.get<std::string>("adapt") == "all" ? AdaptScope::All : AdaptScope::Head;
   inner_.loss = {p.get<double>("adaptive_kappa"), p.get<double>("adaptive_alpha"), p.get<double>("adaptive_nu")};
+  dihedral_ = p.get<std::string>("test_time_augmentation") == "dihedral";
   learning::setTorchThreads(p.get<int>("threads"));
   learning::seedTorch(std::uint64_t(p.get<std::int64_t>("init_seed")));
   theta_ = net_->initialWeights();
@@ -110,7 +118,11 @@ torch::Tensor IgmlPolicy::logits(const torch::Tensor& x) const {
 
 GraspMaps IgmlPolicy::predict(const RgbdImage& image) {
   const torch::Tensor x = learning::imageToTensor(image, input_).unsqueeze(0);
-  const torch::Tensor p = torch::sigmoid(logits(x))[0];
+  const auto probabilities = [&](const torch::Tensor& in) { return torch::sigmoid(logits(in)); };
+  const torch::Tensor p =
+      (dihedral_ ? dihedralAverage(x, {net_->config().branches, labels_.layout.orientations, labels_.layout.widths},
+                                   probabilities, /*one_batch=*/net_->config().norm != Norm::Batch)
+                 : probabilities(x))[0];
   GraspMaps maps;
   maps.encoding = MapEncoding::GraspPrimitives;
   maps.layout = labels_.layout;

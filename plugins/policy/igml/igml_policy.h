@@ -58,6 +58,7 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   InnerLoop inner_;
   LabelGeometry labels_;
   std::vector<torch::Tensor> theta_, phi_, rates_;
+  bool dihedral_ = false;  ///< test_time_augmentation: dihedral
   bool adapted_ = false;
 };
 

@@ -4,3 +4,8 @@ fewgrasp_add_test(test_igml_core
   SOURCES igml_core_test.cpp ${_igml}/network.cpp ${_igml}/labels.cpp ${_igml}/loss.cpp ${_igml}/maml.cpp
   LIBRARIES fewgrasp_learning)
 target_include_directories(test_igml_core PRIVATE ${_igml})
+
+fewgrasp_add_test(test_igml_dihedral
+  SOURCES dihedral_average_test.cpp ${_igml}/dihedral_average.cpp
+  LIBRARIES fewgrasp_learning)
+target_include_directories(test_igml_dihedral PRIVATE ${_igml})
