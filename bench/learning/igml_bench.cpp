@@ -62,7 +62,8 @@ void PredictDihedral(benchmark::State& state, const std::string& backbone) {
   Network net(config(backbone));
   const auto w = net.initialWeights();
   const torch::Tensor x = torch::rand({1, 4, 448, 448});
-  const PrimitiveChannels layout{net.config().branches, 6, 3};
+  const PrimitiveLayout l = LabelGeometry{}.layout;
+  const PrimitiveChannels layout{net.config().branches, l.orientations, l.widths};
   torch::NoGradGuard g;
   const auto once = [&](const torch::Tensor& in) { return torch::sigmoid(net.forward(in, w)); };
   const bool one_batch = state.range(0) != 0;

@@ -9,8 +9,8 @@ namespace fewgrasp::igml {
 torch::Tensor dihedralAverage(const torch::Tensor& x, const PrimitiveChannels& layout,
                               const std::function<torch::Tensor(const torch::Tensor&)>& predict, bool one_batch) {
   if (x.dim() != 4 || x.size(0) != 1 || x.size(2) != x.size(3))
-    throw UsageError("dihedral test-time augmentation: expected one square image [1, C, S, S], got " +
-                     std::to_string(x.dim()) + " dimensions");
+    throw UsageError("dihedral test-time augmentation: expected one square image [1, C, S, S], got sizes " +
+                     c10::str(x.sizes()));
   const int n = layout.orientations, per = layout.orientations + layout.widths;
   if (n % 2 != 0)
     throw UsageError("dihedral test-time augmentation: " + std::to_string(n) +
