@@ -8,6 +8,7 @@
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/execution/depth_search.h"
 #include "fewgrasp/execution/episode.h"
+#include "fewgrasp/execution/grasp_command_params.h"
 #include "fewgrasp/execution/frames.h"
 
 namespace fewgrasp::insertion {
@@ -25,11 +26,7 @@ plugin::ParamSchema InsertionExecutor::schema() {
   s.number("angle_tolerance_deg", 5.0, "largest angle of the peg's axis from vertical").range(0.0, 90.0);
   s.number("max_hole_radius_m", 0.025, "holes are looked for up to this radius in the depth image").range(0.002, 0.1);
   s.integer("frames", 2, "PNG frames written per episode (0 = none)").range(0, 10);
-  s.number("grip_force_n", 60.0, "squeezing force of each finger pad (N)").range(1.0, 1000.0);
-  s.number("finger_depth_m", 0.03, "finger tips go at most this far below the surface at the grasp point").range(0.0, 0.1);
-  s.number("opening_margin_m", 0.01, "open this much wider than the decoded width").range(0.0, 0.05);
-  s.flag("widen_to_clear", true,
-         "open wider (within the stroke) where the depth image shows surface under a finger above the finger tips");
+  addGraspCommandParams(s);
   return s;
 }
 
@@ -39,10 +36,7 @@ InsertionExecutor::InsertionExecutor(const plugin::Params& p)
       max_hole_radius_m_(p.get<double>("max_hole_radius_m")) {
   tolerance_.position_m = p.get<double>("position_tolerance_m");
   tolerance_.angle_deg = p.get<double>("angle_tolerance_deg");
-  gripper_.grip_force_n = p.get<double>("grip_force_n");
-  command_.finger_depth_m = p.get<double>("finger_depth_m");
-  command_.opening_margin_m = p.get<double>("opening_margin_m");
-  command_.widen_to_clear = p.get<bool>("widen_to_clear");
+  readGraspCommandParams(p, gripper_, command_);
 }
 
 EpisodeResult InsertionExecutor::run(ExecutionContext& ctx) {

@@ -12,6 +12,7 @@
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/execution/container_locator.h"
 #include "fewgrasp/execution/episode.h"
+#include "fewgrasp/execution/grasp_command_params.h"
 #include "fewgrasp/execution/frames.h"
 #include "fewgrasp/execution/grasp_outcome.h"
 #include "fewgrasp/execution/held_footprint.h"
@@ -45,11 +46,7 @@ plugin::ParamSchema PickExecutor::schema() {
   s.number("exclusion_px", 24.0, "after a failed grasp, skip candidates this close to it while the scene is unchanged")
       .atLeast(0.0);
   s.integer("frames", 6, "PNG frames written per episode at most (0 = none)").range(0, 1000);
-  s.number("grip_force_n", 60.0, "squeezing force of each finger pad (N)").range(1.0, 1000.0);
-  s.number("finger_depth_m", 0.03, "finger tips go at most this far below the surface at the grasp point").range(0.0, 0.1);
-  s.number("opening_margin_m", 0.01, "open this much wider than the decoded width").range(0.0, 0.05);
-  s.flag("widen_to_clear", true,
-         "open wider (within the stroke) where the depth image shows surface under a finger above the finger tips");
+  addGraspCommandParams(s);
   return s;
 }
 
@@ -68,10 +65,7 @@ PickExecutor::PickExecutor(const plugin::Params& p)
   bin_xy_ = {bin[0], bin[1]};
   if (place_ == PlaceMode::Container && container_branch_ == branch_)
     throw InputError(fmt::format("pick: container_branch = branch = {}; the container needs its own branch", branch_));
-  gripper_.grip_force_n = p.get<double>("grip_force_n");
-  command_.finger_depth_m = p.get<double>("finger_depth_m");
-  command_.opening_margin_m = p.get<double>("opening_margin_m");
-  command_.widen_to_clear = p.get<bool>("widen_to_clear");
+  readGraspCommandParams(p, gripper_, command_);
 }
 
 namespace {

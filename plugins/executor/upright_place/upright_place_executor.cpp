@@ -7,6 +7,7 @@
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/execution/depth_search.h"
 #include "fewgrasp/execution/episode.h"
+#include "fewgrasp/execution/grasp_command_params.h"
 #include "fewgrasp/execution/frames.h"
 #include "fewgrasp/execution/simulated_arm.h"
 #include "fewgrasp/execution/standing.h"
@@ -25,11 +26,7 @@ plugin::ParamSchema UprightPlaceExecutor::schema() {
   s.numbers("place_xy", std::vector<double>{0.55, 0.12},
             "preferred robot-frame x, y to stand the object on; the nearest free spot in view is used");
   s.integer("frames", 2, "PNG frames written per episode (0 = none)").range(0, 10);
-  s.number("grip_force_n", 60.0, "squeezing force of each finger pad (N)").range(1.0, 1000.0);
-  s.number("finger_depth_m", 0.03, "finger tips go at most this far below the surface at the grasp point").range(0.0, 0.1);
-  s.number("opening_margin_m", 0.01, "open this much wider than the decoded width").range(0.0, 0.05);
-  s.flag("widen_to_clear", true,
-         "open wider (within the stroke) where the depth image shows surface under a finger above the finger tips");
+  addGraspCommandParams(s);
   return s;
 }
 
@@ -41,10 +38,7 @@ UprightPlaceExecutor::UprightPlaceExecutor(const plugin::Params& p)
   if (xy.size() != 2)
     throw InputError(fmt::format("upright_place: place_xy has {} values; expected 2 (x, y in metres)", xy.size()));
   place_xy_ = {xy[0], xy[1]};
-  gripper_.grip_force_n = p.get<double>("grip_force_n");
-  command_.finger_depth_m = p.get<double>("finger_depth_m");
-  command_.opening_margin_m = p.get<double>("opening_margin_m");
-  command_.widen_to_clear = p.get<bool>("widen_to_clear");
+  readGraspCommandParams(p, gripper_, command_);
 }
 
 EpisodeResult UprightPlaceExecutor::run(ExecutionContext& ctx) {
