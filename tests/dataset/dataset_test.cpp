@@ -182,3 +182,50 @@ TEST(ContactSheet, DrawsTheDemonstrationInTheBranchColour) {
   EXPECT_EQ(sheet.cols, 200);
   EXPECT_EQ(sheet.rows, 2 * (100 + 18));
 }
+
+TEST(Example, GoodGraspsLabelTheObjectsWhereThePictureShowsThem) {
+  const Dataset d = Dataset::open(dataset_test::smallDataset());
+  int objects = 0, labelled = 0;
+  for (const Task& t : d.tasks("test1"))
+    for (const Example& ex : t.query) {
+      const ExampleData e = ex.load(d.camera());
+      for (const ObjectLabel& o : e.objects) {
+        ++objects;
+        labelled += !o.good_grasps.empty();
+        for (const GraspLabel& g : o.good_grasps) {
+          EXPECT_EQ(g.point, -1) << "a good grasp is not a designated point";
+          EXPECT_FALSE(g.part.empty());
+          EXPECT_GE(g.grasp.angle_deg, 0.0);
+          EXPECT_LT(g.grasp.angle_deg, 180.0);
+          EXPECT_GT(o.mask.at<std::uint8_t>(int(std::lround(g.grasp.y)), int(std::lround(g.grasp.x))), 0)
+              << o.object_id << ": the centre shows the object";
+        }
+      }
+    }
+  ASSERT_GT(objects, 0);
+  EXPECT_GT(labelled, objects / 2) << "most objects have grasps the outcome model holds";
+}
+
+TEST(WriteExample, GoodGraspsRoundTripWithoutAPointAndAnglesStayBelow180) {
+  const Dataset d = Dataset::open(dataset_test::smallDataset());
+  ExampleData e = d.tasks("test1")[0].query[0].load(d.camera());
+  ASSERT_FALSE(e.objects.empty());
+  GraspLabel g;
+  g.grasp = {100.0, 120.0, 179.999, 40.0, 1.0};
+  g.part = "body";
+  g.point = -1;
+  e.id = "x";
+  e.objects[0].good_grasps = {g};
+  e.objects[0].grasps.front().grasp.angle_deg = 179.9951;
+  const fs::path folder = dataset_test::tempFolder("good_round_trip");
+  const Example files = writeExample(e, folder, "x");
+  EXPECT_EQ(bytes(files.label).find("point: -1"), std::string::npos) << "good grasps are written without a point";
+  Example loadable = files;
+  const ExampleData back = loadable.load(d.camera());
+  ASSERT_EQ(back.objects[0].good_grasps.size(), 1u);
+  EXPECT_EQ(back.objects[0].good_grasps[0].point, -1);
+  EXPECT_EQ(back.objects[0].good_grasps[0].part, "body");
+  EXPECT_NEAR(back.objects[0].good_grasps[0].grasp.x, 100.0, 1e-9);
+  EXPECT_NEAR(back.objects[0].good_grasps[0].grasp.angle_deg, 0.0, 1e-9) << "179.999 written as 0.00, not 180.00";
+  EXPECT_NEAR(back.objects[0].grasps.front().grasp.angle_deg, 0.0, 1e-9);
+}

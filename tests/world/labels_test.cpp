@@ -101,7 +101,9 @@ TEST(PointGrasps, EveryTurnOfASymmetricPointIsLabelledTheDesignatedOneFirst) {
     // A quarter turn turns the closing direction by 90 degrees, and the centre about the block's.
     EXPECT_NEAR(angleGap(g.grasp.angle_deg, grasps[0].grasp.angle_deg + 90.0 * k), 0.0, 2.0) << k;
     EXPECT_NEAR(std::hypot(g.grasp.x - centre.x(), g.grasp.y - centre.y()), r0, 2.0) << k;
-    if (k > 0) EXPECT_GT(std::hypot(g.grasp.x - grasps[0].grasp.x, g.grasp.y - grasps[0].grasp.y), r0) << k;
+    if (k > 0) {
+      EXPECT_GT(std::hypot(g.grasp.x - grasps[0].grasp.x, g.grasp.y - grasps[0].grasp.y), r0) << k;
+    }
   }
   // An object without symmetry keeps one grasp per oriented point.
   EXPECT_EQ(pointGrasps(lone("hammer", 3), 0, 0, config().camera).size(), 1u);
@@ -125,4 +127,41 @@ TEST(LabelScene, DropsATurnedCopyThePictureDoesNotShowButKeepsTheDesignatedTurn)
   EXPECT_EQ(labels[0].target_grasps[0].turn, 0);
   ASSERT_EQ(labels[0].grasps.size(), 1u);
   EXPECT_EQ(labels[0].grasps[0].turn, 0);
+}
+
+TEST(ImageGrasp, TheDesignatedPointSeenThroughItIsThePointsLabel) {
+  // pointGrasps is imageGrasp of the designated point: the same pixel, angle and width.
+  const Scene scene = lone("hammer", 3);
+  const DesignatedPoint& dp = scene.objects[0].model->points[0];
+  const Part& part = scene.objects[0].model->parts[std::size_t(scene.objects[0].model->partIndex(dp.part))];
+  const ImageGrasp a = pointGrasps(scene, 0, 0, config().camera).front();
+  const ImageGrasp b = imageGrasp(scene, 0, {dp.position, *part.topAt(dp.position), dp.closing_angle_rad, dp.width_m, dp.part},
+                                  config().camera);
+  EXPECT_NEAR(a.grasp.x, b.grasp.x, 1e-9);
+  EXPECT_NEAR(a.grasp.y, b.grasp.y, 1e-9);
+  EXPECT_NEAR(a.grasp.angle_deg, b.grasp.angle_deg, 1e-9);
+  EXPECT_NEAR(a.grasp.width_px, b.grasp.width_px, 1e-9);
+  EXPECT_EQ(b.point, -1) << "not a designated point";
+  EXPECT_THROW(imageGrasp(scene, 1, {}, config().camera), UsageError);
+}
+
+TEST(ShownGrasps, KeepsOnlyGraspsWhoseCentreThePictureShowsOnTheObject) {
+  const Scene scene = lone("box", 4);
+  const Renderer renderer(config().camera);
+  RenderResult r = renderer.render(scene);
+  // One grasp on the far wall's middle (designated) and one off the object, on the table.
+  const DesignatedPoint& dp = scene.objects[0].model->points[0];
+  const ObjectGrasp on{dp.position, 0.0, dp.closing_angle_rad, dp.width_m, dp.part};
+  ObjectGrasp on_top = on;
+  for (const Part& p : scene.objects[0].model->parts)
+    if (auto t = p.topAt(dp.position)) on_top.top_m = std::max(on_top.top_m, *t);
+  const ObjectGrasp off{{0.3, 0.3}, 0.0, 0.0, 0.03, "none"};
+  EXPECT_EQ(shownGrasps(scene, 0, {on_top, off}, config().camera, r.instances, r.image.depth).size(), 1u);
+  // At the wrong height (the table under the wall) the depth image does not show it.
+  EXPECT_TRUE(shownGrasps(scene, 0, {on}, config().camera, r.instances, r.image.depth).empty());
+  // Covered by something else in the picture: gone.
+  const ImageGrasp px = imageGrasp(scene, 0, on_top, config().camera);
+  cv::circle(r.instances, cv::Point(int(std::lround(px.grasp.x)), int(std::lround(px.grasp.y))), 4, cv::Scalar(9), cv::FILLED);
+  EXPECT_TRUE(shownGrasps(scene, 0, {on_top}, config().camera, r.instances, r.image.depth).empty());
+  EXPECT_THROW(shownGrasps(scene, 0, {on_top}, config().camera, cv::Mat(3, 3, CV_8UC1)), UsageError);
 }

@@ -37,6 +37,7 @@ struct ShowOptions {
   int columns = 6;
   int tile = 224;
   bool all_objects = false;
+  bool good_grasps = false;
   std::string out = "contact_sheet.png";
 };
 
@@ -91,6 +92,7 @@ void runShow(const ShowOptions& o) {
   so.columns = o.columns;
   so.tile_px = o.tile;
   so.all_objects = o.all_objects;
+  so.good_grasps = o.good_grasps;
   writePngAtomically(o.out, dataset::contactSheet(examples, so));
   std::cout << o.out << ": " << examples.size() << " examples from " << o.split << "\n";
 }
@@ -124,6 +126,8 @@ void addDatasetCommand(CLI::App& app, const GlobalOptions&) {
   show->add_option("--columns", s->columns, "Tiles per row")->check(CLI::PositiveNumber);
   show->add_option("--tile", s->tile, "Tile size in pixels")->check(CLI::Range(32, 2048));
   show->add_flag("--all-objects", s->all_objects, "Also draw the distractors' designated grasps (grey)");
+  show->add_flag("--good-grasps", s->good_grasps,
+                 "Also draw every object's good grasps (green ticks along the closing direction)");
   show->add_option("--out", s->out, "Output PNG");
   show->callback([s] { runShow(*s); });
 }

@@ -103,6 +103,7 @@ ExampleData warpExample(const ExampleData& e, const PixelTransform& t) {
     }
     for (auto& g : o.grasps) warpLabel(g, t);
     for (auto& g : o.target_grasps) warpLabel(g, t);
+    for (auto& g : o.good_grasps) warpLabel(g, t);
   }
   return out;
 }

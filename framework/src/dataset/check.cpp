@@ -246,6 +246,9 @@ CheckReport check(const fs::path& dir, bool progress) {
             for (std::size_t gi = 0; gi < o.target_grasps.size(); ++gi)
               checkGrasp(c, e.label, where + ".target_grasps[" + std::to_string(gi) + "]", o.target_grasps[gi], inst,
                          o.instance, true, &info.camera, depth);
+            for (std::size_t gi = 0; gi < o.good_grasps.size(); ++gi)
+              checkGrasp(c, e.label, where + ".good_grasps[" + std::to_string(gi) + "]", o.good_grasps[gi], inst,
+                         o.instance, true, &info.camera, depth);
           }
           for (int b = 0; b < 2; ++b)
             if (!d.target(b)) c.add(e.label, "objects: no object with branch " + std::to_string(b) + "; expected o1 and o2 in every example");

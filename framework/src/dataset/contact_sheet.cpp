@@ -24,9 +24,17 @@ void drawGrasp(cv::Mat& img, const PlanarGrasp& g, const cv::Scalar& colour, int
 
 }  // namespace
 
-cv::Mat drawExample(const ExampleData& e, bool all_objects) {
+cv::Mat drawExample(const ExampleData& e, bool all_objects, bool good_grasps) {
   cv::Mat img = e.image.rgb.clone();
   if (img.empty()) throw UsageError("drawExample: example '" + e.id + "' has no RGB image");
+  if (good_grasps)
+    for (const auto& o : e.objects)
+      for (const auto& g : o.good_grasps) {
+        // A full line per grasp would hide the object under hundreds of them: a 10 px tick.
+        const double a = g.grasp.angle_deg * M_PI / 180.0;
+        const cv::Point2d c(g.grasp.x, g.grasp.y), d(5 * std::cos(a), -5 * std::sin(a));
+        cv::line(img, c - d, c + d, cv::Scalar(40, 200, 60), 1, cv::LINE_AA);
+      }
   if (all_objects)
     for (const auto& o : e.objects)
       if (o.branch < 0)
@@ -58,7 +66,7 @@ cv::Mat contactSheet(const std::vector<ExampleData>& examples, const ContactShee
   for (std::size_t i = 0; i < examples.size(); ++i) {
     const int r = int(i) / cols, c = int(i) % cols;
     cv::Mat tile;
-    cv::resize(drawExample(examples[i], o.all_objects), tile, {o.tile_px, o.tile_px}, 0, 0, cv::INTER_AREA);
+    cv::resize(drawExample(examples[i], o.all_objects, o.good_grasps), tile, {o.tile_px, o.tile_px}, 0, 0, cv::INTER_AREA);
     tile.copyTo(sheet(cv::Rect(c * o.tile_px, r * (o.tile_px + caption), o.tile_px, o.tile_px)));
     std::string text = examples[i].id + " " + toString(examples[i].clutter) + (examples[i].noise ? " noise" : "");
     cv::putText(sheet, text, {c * o.tile_px + 4, r * (o.tile_px + caption) + o.tile_px + 13}, cv::FONT_HERSHEY_SIMPLEX,

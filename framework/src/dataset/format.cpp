@@ -27,19 +27,26 @@ Example exampleFiles(const fs::path& folder, const std::string& split, const std
 namespace {
 
 void writeGrasp(std::ostringstream& o, const GraspLabel& g) {
-  o << "      - {point: " << g.point << ", part: " << g.part << ", x: " << num(g.grasp.x, 2) << ", y: " << num(g.grasp.y, 2)
-    << ", angle: " << num(g.grasp.angle_deg, 2) << ", width: " << num(g.grasp.width_px, 2);
+  // Written to 2 decimals: an angle of 179.996 would read back as 180, outside [0, 180).
+  double angle = std::round(g.grasp.angle_deg * 100.0) / 100.0;
+  if (angle >= 180.0) angle -= 180.0;
+  o << "      - {";
+  // A good grasp is not a designated point: it has no point key.
+  if (g.point >= 0) o << "point: " << g.point << ", ";
+  o << "part: " << g.part << ", x: " << num(g.grasp.x, 2) << ", y: " << num(g.grasp.y, 2)
+    << ", angle: " << num(angle, 2) << ", width: " << num(g.grasp.width_px, 2);
   if (g.second_point_px) o << ", p2: [" << num(g.second_point_px->x(), 2) << ", " << num(g.second_point_px->y(), 2) << "]";
   o << "}\n";
 }
 
 const std::vector<std::string> kLabelKeys = {"format_version", "id", "clutter", "noise", "objects"};
 const std::vector<std::string> kObjectKeys = {"id", "family", "instance", "branch", "visible_fraction", "grasps",
-                                              "target_grasps"};
+                                              "target_grasps", "good_grasps"};
 const std::vector<std::string> kGraspKeys = {"point", "part", "x", "y", "angle", "width", "p2"};
 
+// `point_default`: the point of a grasp without a point key (-1: not a designated point).
 bool readGrasps(YamlConfig& cfg, const YAML::Node& obj, const std::string& key, const std::string& path,
-                std::vector<GraspLabel>& out) {
+                std::vector<GraspLabel>& out, int point_default = 0) {
   if (!isList(cfg, obj, key, path, false)) return true;
   int i = 0;
   for (const auto& g : obj[key]) {
@@ -47,7 +54,7 @@ bool readGrasps(YamlConfig& cfg, const YAML::Node& obj, const std::string& key, 
     if (!isMap(cfg, g, gp)) continue;
     cfg.checkKeys(g, gp, kGraspKeys);
     GraspLabel l;
-    l.point = int(readInt(cfg, g, "point", gp).value_or(0));
+    l.point = int(readInt(cfg, g, "point", gp, point_default >= 0).value_or(point_default));
     l.part = readString(cfg, g, "part", gp).value_or("");
     l.grasp.x = readDouble(cfg, g, "x", gp).value_or(0);
     l.grasp.y = readDouble(cfg, g, "y", gp).value_or(0);
@@ -82,6 +89,10 @@ std::string labelYaml(const ExampleData& e) {
     if (!ob.target_grasps.empty()) {
       o << "    target_grasps:\n";
       for (const auto& g : ob.target_grasps) writeGrasp(o, g);
+    }
+    if (!ob.good_grasps.empty()) {
+      o << "    good_grasps:\n";
+      for (const auto& g : ob.good_grasps) writeGrasp(o, g);
     }
   }
   return o.str();
@@ -118,6 +129,7 @@ bool readLabel(YamlConfig& cfg, ExampleData& out) {
       l.visible_fraction = readDouble(cfg, ob, "visible_fraction", p, false).value_or(1.0);
       readGrasps(cfg, ob, "grasps", p, l.grasps);
       readGrasps(cfg, ob, "target_grasps", p, l.target_grasps);
+      readGrasps(cfg, ob, "good_grasps", p, l.good_grasps, -1);
       if (l.branch >= 0 && l.target_grasps.empty())
         cfg.problem(ob, p + ".target_grasps", "target (branch " + std::to_string(l.branch) + ") without target_grasps; expected at least one");
       out.objects.push_back(std::move(l));

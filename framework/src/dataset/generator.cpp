@@ -34,7 +34,7 @@ void writePng(const fs::path& path, const cv::Mat& image, int compression) {
 
 }  // namespace
 
-ExampleData toExampleData(const world::RenderedExample& ex) {
+ExampleData toExampleData(const world::RenderedExample& ex, execution::GoodGraspCache* good) {
   ExampleData d;
   d.id = ex.id;
   d.clutter = ex.clutter;
@@ -48,6 +48,10 @@ ExampleData toExampleData(const world::RenderedExample& ex) {
     l.instance = int(o.scene_index + 1);
     for (const auto& g : o.grasps) l.grasps.push_back(toLabel(g));
     for (const auto& g : o.target_grasps) l.target_grasps.push_back(toLabel(g));
+    if (good)
+      for (const auto& g : world::shownGrasps(ex.scene, o.scene_index, good->of(*ex.scene.objects[o.scene_index].model),
+                                              ex.render.image.camera, ex.render.instances, ex.render.image.depth))
+        l.good_grasps.push_back(toLabel(g));
     l.mask = ex.render.instances == l.instance;
     l.visible_fraction = o.visible_fraction;
     d.objects.push_back(std::move(l));
@@ -93,6 +97,7 @@ GenerationSummary generate(const world::WorldConfig& config, const fs::path& out
   std::size_t total = 0;
   for (const auto& t : plan.tasks) total += t.examples.size();
   Progress prog("dataset generate", total);
+  execution::GoodGraspCache good;  // each catalogue object's good grasps, sampled once
   GenerationSummary sum;
   std::vector<detail::SplitCount> counts;
   for (const auto& s : config.splits) counts.push_back({s.name, 0, 0});
@@ -113,7 +118,7 @@ GenerationSummary generate(const world::WorldConfig& config, const fs::path& out
     std::vector<std::string> support, query, training, held;
     const world::SplitConfig* split = config.split(tp.split);
     for (const auto& ex : rt.examples) {
-      writeExample(toExampleData(ex), folder, ex.id, config.png_compression);
+      writeExample(toExampleData(ex, &good), folder, ex.id, config.png_compression);
       switch (ex.role) {
         case world::ExampleRole::Support: support.push_back(ex.id); break;
         case world::ExampleRole::Query: query.push_back(ex.id); break;

@@ -41,8 +41,10 @@ std::vector<std::vector<PlanarGrasp>> branchTruths(const dataset::ExampleData& e
 
 std::vector<PlanarGrasp> everyGrasp(const dataset::ExampleData& e) {
   std::vector<PlanarGrasp> out;
-  for (const auto& o : e.objects)
+  for (const auto& o : e.objects) {
     for (const auto& g : o.grasps) out.push_back(g.grasp);
+    for (const auto& g : o.good_grasps) out.push_back(g.grasp);
+  }
   return out;
 }
 

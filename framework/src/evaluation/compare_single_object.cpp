@@ -2,6 +2,7 @@
 
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/random.h"
+#include "fewgrasp/execution/good_grasps.h"
 #include "fewgrasp/world/arrangement.h"
 #include "fewgrasp/world/labels.h"
 #include "fewgrasp/world/renderer.h"
@@ -25,6 +26,7 @@ std::vector<SingleObjectScene> makeSingleObjectScenes(const std::filesystem::pat
       plan.catalogue->pool(pool_name == "train" ? world::Pool::Train : world::Pool::Test);
   if (pool.empty()) throw InputError(file.string() + ": the " + pool_name + " pool has no objects");
   const world::Renderer renderer(config.camera);
+  execution::GoodGraspCache good;
   Rng rng(seed);
   const std::vector<std::size_t> order = rng.fork(1).permutation(pool.size());
   std::vector<SingleObjectScene> out;
@@ -41,8 +43,12 @@ std::vector<SingleObjectScene> makeSingleObjectScenes(const std::filesystem::pat
     SingleObjectScene s;
     s.object_id = entry.model->id;
     s.family = entry.model->family;
-    s.image = renderer.render(a.scene).image;
+    const world::RenderResult render = renderer.render(a.scene);
+    s.image = render.image;
     for (const world::ImageGrasp& g : world::objectGrasps(a.scene, 0, config.camera)) s.grasps.push_back(g.grasp);
+    for (const world::ImageGrasp& g :
+         world::shownGrasps(a.scene, 0, good.of(*entry.model), config.camera, render.instances, render.image.depth))
+      s.grasps.push_back(g.grasp);
     if (!s.grasps.empty()) out.push_back(std::move(s));
   }
   return out;

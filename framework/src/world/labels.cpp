@@ -25,6 +25,57 @@ TopSurface topOfObject(const ObjectModel& m, const Eigen::Vector2d& q) {
 
 }  // namespace
 
+ImageGrasp imageGrasp(const Scene& scene, std::size_t index, const ObjectGrasp& grasp, const CameraModel& camera) {
+  if (index >= scene.objects.size())
+    throw UsageError("imageGrasp: object index " + std::to_string(index) + " but the scene has " +
+                     std::to_string(scene.objects.size()) + " objects");
+  const PlacedObject& o = scene.objects[index];
+  const Eigen::Vector3d P = o.pose.toRobot(grasp.position, grasp.top_m);
+  const Eigen::Vector2d px = camera.robotToPixel(P);
+  // The image angle of the closing direction: project a 1 cm step along it.
+  const Eigen::Vector2d dir = o.pose.direction(grasp.closing_angle_rad);
+  const Eigen::Vector2d px2 = camera.robotToPixel(P + 0.01 * Eigen::Vector3d(dir.x(), dir.y(), 0));
+  ImageGrasp g;
+  g.grasp.x = px.x();
+  g.grasp.y = px.y();
+  g.grasp.angle_deg = wrapGraspAngleDeg(std::atan2(-(px2.y() - px.y()), px2.x() - px.x()) * 180.0 / M_PI);
+  g.grasp.width_px = camera.metresToPixels(grasp.width_m, camera.depthOf(P));
+  g.grasp.score = 1.0;
+  g.part = grasp.part;
+  g.point = -1;
+  return g;
+}
+
+std::vector<ImageGrasp> shownGrasps(const Scene& scene, std::size_t index, const std::vector<ObjectGrasp>& grasps,
+                                    const CameraModel& camera, const cv::Mat& instances, const cv::Mat& depth) {
+  if (!instances.empty() && (instances.cols != camera.intrinsics().width || instances.rows != camera.intrinsics().height || instances.type() != CV_8UC1))
+    throw UsageError("shownGrasps: the instance map is " + std::to_string(instances.cols) + "x" +
+                     std::to_string(instances.rows) + " (type " + std::to_string(instances.type()) + "); expected " +
+                     std::to_string(camera.intrinsics().width) + "x" + std::to_string(camera.intrinsics().height) + " CV_8UC1");
+  if (!depth.empty() && (depth.cols != camera.intrinsics().width || depth.rows != camera.intrinsics().height || depth.type() != CV_32FC1))
+    throw UsageError("shownGrasps: the depth image is " + std::to_string(depth.cols) + "x" + std::to_string(depth.rows) +
+                     " (type " + std::to_string(depth.type()) + "); expected the camera's size, CV_32FC1");
+  const int W = camera.intrinsics().width, H = camera.intrinsics().height;
+  std::vector<ImageGrasp> out;
+  for (const ObjectGrasp& og : grasps) {
+    ImageGrasp g = imageGrasp(scene, index, og, camera);
+    // The 3x3 pixels around the centre, not just the one it rounds to: a reader of the label
+    // (written to 2 decimals) may round it to a neighbour, which must show the object too.
+    if (!(g.grasp.x >= 1 && g.grasp.y >= 1 && g.grasp.x <= W - 2 && g.grasp.y <= H - 2)) continue;
+    const int u = int(std::lround(g.grasp.x)), v = int(std::lround(g.grasp.y));
+    const double surface = camera.depthOf(scene.objects[index].pose.toRobot(og.position, og.top_m));
+    bool shown = true;
+    for (int dv = -1; dv <= 1 && shown; ++dv)
+      for (int du = -1; du <= 1 && shown; ++du) {
+        if (!instances.empty() && instances.at<std::uint8_t>(v + dv, u + du) != index + 1) shown = false;
+        if (!depth.empty() && !(std::abs(double(depth.at<float>(v + dv, u + du)) - surface) <= kShownDepthToleranceM))
+          shown = false;
+      }
+    if (shown) out.push_back(std::move(g));
+  }
+  return out;
+}
+
 std::vector<ImageGrasp> pointGrasps(const Scene& scene, std::size_t index, int point, const CameraModel& camera) {
   if (index >= scene.objects.size())
     throw UsageError("pointGrasps: object index " + std::to_string(index) + " but the scene has " +
@@ -53,18 +104,7 @@ std::vector<ImageGrasp> pointGrasps(const Scene& scene, std::size_t index, int p
       top = surface.height;
       if (surface.part) part_name = surface.part->name;
     }
-    const Eigen::Vector3d P = o.pose.toRobot(position, top);
-    const Eigen::Vector2d px = camera.robotToPixel(P);
-    const Eigen::Vector2d dir = o.pose.direction(dp.closing_angle_rad + R.angle());
-    const Eigen::Vector2d px2 = camera.robotToPixel(P + 0.01 * Eigen::Vector3d(dir.x(), dir.y(), 0));
-    const double objectAngle = wrapGraspAngleDeg(std::atan2(-(px2.y() - px.y()), px2.x() - px.x()) * 180.0 / M_PI);
-
-    ImageGrasp g;
-    g.grasp.x = px.x();
-    g.grasp.y = px.y();
-    g.grasp.width_px = camera.metresToPixels(dp.width_m, camera.depthOf(P));
-    g.grasp.score = 1.0;
-    g.part = part_name;
+    ImageGrasp g = imageGrasp(scene, index, {position, top, dp.closing_angle_rad + R.angle(), dp.width_m, part_name}, camera);
     g.point = point;
     g.turn = turn;
     if (dp.second_point) {
@@ -72,7 +112,6 @@ std::vector<ImageGrasp> pointGrasps(const Scene& scene, std::size_t index, int p
       g.second_point_px = camera.robotToPixel(o.pose.toRobot(q, topOfObject(m, q).height));
     }
     if (!dp.any_angle) {
-      g.grasp.angle_deg = objectAngle;
       out.push_back(g);
     } else {
       for (int i = 0; i < 6; ++i) {

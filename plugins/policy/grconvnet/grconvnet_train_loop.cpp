@@ -75,6 +75,18 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       validation.push_back(validation_pool[order[i]]->load(data.camera()));
   }
 
+  if (o.labels == "good") {
+    // A dataset written before good grasps were labelled would silently train on the
+    // designated points alone: say so instead.
+    bool any = false;
+    for (const dataset::ExampleData& e : validation)
+      for (const dataset::ObjectLabel& ob : e.objects) any = any || !ob.good_grasps.empty();
+    if (!any && !validation.empty())
+      throw InputError(request.config_file.string() + ": training.labels = good, but the held-out examples of " +
+                       o.dataset.string() + " have no good_grasps; expected a dataset generated with them "
+                       "(regenerate it) or labels: designated");
+  }
+
   std::filesystem::create_directories(request.output_dir);
   const auto last = request.output_dir / "last.pt";
   const auto final_file = request.output_dir / "final.pt";
@@ -141,7 +153,7 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       dataset::ExampleData e = pool[std::size_t(rng.integer(0, std::int64_t(pool.size()) - 1))]->load(data.camera());
       batch.push_back(o.augment ? augmenter.apply(e, rng) : std::move(e));
     }
-    const Batch b = makeBatch(batch, input_size_, targets);
+    const Batch b = makeBatch(batch, input_size_, targets, o.labels == "good");
     net_->train();
     for (auto& group : adam.param_groups())
       static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learning_rate.at(step));
@@ -154,7 +166,7 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
     running = std::isnan(running) ? l : 0.9 * running + 0.1 * l;
     double val = std::numeric_limits<double>::quiet_NaN();
     if (o.validate_every > 0 && (step % std::size_t(o.validate_every) == 0 || done + 1 == this_run)) {
-      val = indiscriminateSuccess(*this, validation);
+      val = indiscriminateSuccess(*this, validation, o.labels == "good");
       last_message = "validation success " + fmt(100 * val, 3) + "% on " + std::to_string(validation.size()) +
                      " held-out examples at step " + std::to_string(step);
       spdlog::info("grconvnet: {}", last_message);

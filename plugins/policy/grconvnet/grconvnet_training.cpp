@@ -21,6 +21,10 @@ plugin::ParamSchema TrainOptions::schema() {
   s.number("time_limit_minutes", 0.0, "stop and save after this much wall time (0 = no limit)").range(0, 1e6);
   s.flag("augment", true, "random shift, rotation, right-angle turns, flips and colour changes");
   s.number("jaw_fraction", 0.5, "breadth of a drawn grasp rectangle as a fraction of its opening").range(0.05, 2.0);
+  s.text("labels", std::string("good"),
+         "grasps it learns and is validated on: designated (each object's designated points) or good "
+         "(those and every good grasp of the dataset's good_grasps)")
+      .oneOf({"designated", "good"});
   return s;
 }
 
@@ -37,13 +41,17 @@ TrainOptions TrainOptions::from(const plugin::Params& p, const std::string& conf
   o.time_limit_minutes = p.get<double>("time_limit_minutes");
   o.augment = p.get<bool>("augment");
   o.jaw_fraction = p.get<double>("jaw_fraction");
+  o.labels = p.get<std::string>("labels");
   return o;
 }
 
-std::vector<PlanarGrasp> indiscriminateLabels(const dataset::ExampleData& example) {
+std::vector<PlanarGrasp> indiscriminateLabels(const dataset::ExampleData& example, bool with_good) {
   std::vector<PlanarGrasp> out;
-  for (const dataset::ObjectLabel& o : example.objects)
+  for (const dataset::ObjectLabel& o : example.objects) {
     for (const dataset::GraspLabel& g : o.grasps) out.push_back(g.grasp);
+    if (with_good)
+      for (const dataset::GraspLabel& g : o.good_grasps) out.push_back(g.grasp);
+  }
   return out;
 }
 
@@ -56,21 +64,23 @@ torch::Tensor trainingLoss(const NetworkOutput& out, const torch::Tensor& y) {
          l(out.width, y.narrow(1, 3, 1));
 }
 
-Batch makeBatch(const std::vector<dataset::ExampleData>& examples, int input_size, const TargetOptions& t) {
+Batch makeBatch(const std::vector<dataset::ExampleData>& examples, int input_size, const TargetOptions& t,
+                bool with_good) {
   std::vector<torch::Tensor> xs, ys;
   for (const dataset::ExampleData& e : examples) {
     xs.push_back(inputTensor(e.image, input_size));
-    ys.push_back(targetTensor(indiscriminateLabels(e), cv::Size(e.image.width(), e.image.height()), t));
+    ys.push_back(targetTensor(indiscriminateLabels(e, with_good), cv::Size(e.image.width(), e.image.height()), t));
   }
   return {torch::stack(xs), torch::stack(ys)};
 }
 
-double indiscriminateSuccess(GrConvNetPolicy& policy, const std::vector<dataset::ExampleData>& examples) {
+double indiscriminateSuccess(GrConvNetPolicy& policy, const std::vector<dataset::ExampleData>& examples,
+                             bool with_good) {
   if (examples.empty()) return 0.0;
   const quality_peaks::QualityPeaksDecoder decoder{quality_peaks::PeakOptions{}};
   int ok = 0;
   for (const dataset::ExampleData& e : examples) {
-    const std::vector<PlanarGrasp> truths = indiscriminateLabels(e);
+    const std::vector<PlanarGrasp> truths = indiscriminateLabels(e, with_good);
     if (truths.empty()) continue;
     const std::vector<DecodedGrasp> grasps = decoder.decode(policy.predict(e.image), e.image);
     std::optional<PlanarGrasp> best;

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Training GR-ConvNet on indiscriminate labels (every designated grasp of every object).
+/// @file Training GR-ConvNet on indiscriminate labels (every labelled grasp of every object).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -31,13 +31,17 @@ struct TrainOptions {
   double time_limit_minutes = 0;  ///< stop (and save) after this much wall time; 0 = none
   bool augment = true;
   double jaw_fraction = 0.5;
+  /// Which labels teach it: "designated" (each object's designated grasps) or "good" (those
+  /// and every good grasp the dataset holds, dataset::ObjectLabel::good_grasps).
+  std::string labels = "good";
   static plugin::ParamSchema schema();
   /// Reads the keys; throws InputError naming `config_file` and the key for milestones out of order.
   static TrainOptions from(const plugin::Params& params, const std::string& config_file);
 };
 
-/// Every designated grasp of every object in the scene: the indiscriminate label set.
-std::vector<PlanarGrasp> indiscriminateLabels(const dataset::ExampleData& example);
+/// Every labelled grasp of every object in the scene: the designated ones, and with
+/// `with_good` the good grasps too (ObjectLabel::good_grasps, empty in older datasets).
+std::vector<PlanarGrasp> indiscriminateLabels(const dataset::ExampleData& example, bool with_good = true);
 
 /// The training loss: smooth-L1 on each of the four maps (mean over pixels), summed.
 torch::Tensor trainingLoss(const NetworkOutput& out, const torch::Tensor& targets);
@@ -46,10 +50,13 @@ torch::Tensor trainingLoss(const NetworkOutput& out, const torch::Tensor& target
 struct Batch {
   torch::Tensor inputs, targets;
 };
-Batch makeBatch(const std::vector<dataset::ExampleData>& examples, int input_size, const TargetOptions& targets);
+Batch makeBatch(const std::vector<dataset::ExampleData>& examples, int input_size, const TargetOptions& targets,
+                bool with_good = true);
 
 /// Fraction of `examples` whose best decoded grasp (quality_peaks, default settings) matches
-/// any labelled grasp of any object by the paper's grid metric (cells of width / 28 px).
-double indiscriminateSuccess(GrConvNetPolicy& policy, const std::vector<dataset::ExampleData>& examples);
+/// any labelled grasp of any object (indiscriminateLabels with `with_good`) by the paper's
+/// grid metric (cells of width / 28 px).
+double indiscriminateSuccess(GrConvNetPolicy& policy, const std::vector<dataset::ExampleData>& examples,
+                             bool with_good = true);
 
 }  // namespace fewgrasp::grconvnet

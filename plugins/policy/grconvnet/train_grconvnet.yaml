@@ -1,4 +1,5 @@
-# Training of the shipped GR-ConvNet checkpoint (models/grconvnet.pt).
+# Stage 1 of the shipped GR-ConvNet checkpoint (models/grconvnet.pt); stage 2 is
+# finetune_grconvnet_good.yaml, which starts from this run's final.pt.
 #   fewgrasp dataset generate examples/datasets/default.yaml --out build-grconv/datasets/default
 #   fewgrasp train plugins/policy/grconvnet/train_grconvnet.yaml --threads 2
 # Paths are relative to this file. Labels: every designated grasp of every object in each
@@ -25,3 +26,4 @@ training:
   validate_every: 100
   validation_examples: 30
   augment: true
+  labels: designated      # the designated points only (the good grasps came later: stage 2)

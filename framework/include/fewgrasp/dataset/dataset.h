@@ -59,6 +59,10 @@ struct ObjectLabel {
   /// Every designated grasp of this object (all points; a rotationally symmetric part lists
   /// several equivalent angles). Indiscriminate learners (GR-ConvNet) train on these.
   std::vector<GraspLabel> grasps;
+  /// Every grasp the world's outcome model holds on this object alone (sampled over the whole
+  /// object, centre visible; point = -1): the indiscriminate label set. Empty in datasets
+  /// recorded without it (the key is optional).
+  std::vector<GraspLabel> good_grasps;
   /// Targets only: the grasps at the task's designated point that count as correct; the
   /// first one is the grasp a person demonstrates. Empty for distractors.
   std::vector<GraspLabel> target_grasps;

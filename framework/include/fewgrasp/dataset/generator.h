@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fewgrasp/dataset/dataset.h"
+#include "fewgrasp/execution/good_grasps.h"
 #include "fewgrasp/world/task_plan.h"
 
 namespace fewgrasp::dataset {
@@ -25,7 +26,9 @@ GenerationSummary generate(const world::WorldConfig& config, const std::filesyst
                            bool progress = true);
 
 /// Converts a rendered example to the in-memory label form (masks from the instance map).
-ExampleData toExampleData(const world::RenderedExample& example);
+/// With `good`, each object's good grasps (execution/good_grasps.h) that the picture shows
+/// are labelled too.
+ExampleData toExampleData(const world::RenderedExample& example, execution::GoodGraspCache* good = nullptr);
 
 /// Writes one example's four files (rgb, depth, instances, label) as `stem`_*.
 /// Used by generate() and by recorders of real data.

@@ -45,6 +45,25 @@ TEST(GrConvNetTraining, LabelsAreEveryGraspOfEveryObject) {
   EXPECT_DOUBLE_EQ(labels[2].y, 100);
 }
 
+TEST(GrConvNetTraining, GoodGraspsJoinTheLabelsUnlessOnlyDesignatedOnesAreAsked) {
+  dataset::ExampleData e = twoObjectScene();
+  dataset::GraspLabel good;
+  good.grasp = {25, 38, 90, 24, 1};  // further along the red box: holds as well
+  good.point = -1;
+  e.objects[0].good_grasps = {good};
+  const auto with = indiscriminateLabels(e, true), without = indiscriminateLabels(e, false);
+  ASSERT_EQ(with.size(), 4u);
+  EXPECT_DOUBLE_EQ(with[1].x, 25) << "each object's designated grasps, then its good grasps";
+  ASSERT_EQ(without.size(), 3u);
+  for (const auto& g : without) EXPECT_NE(g.x, 25);
+  // The target map marks the good grasp's cell only when asked to.
+  TargetOptions t;
+  t.size = 128;
+  const Batch a = makeBatch({e}, 128, t, true), b = makeBatch({e}, 128, t, false);
+  EXPECT_FLOAT_EQ(a.targets[0][0][38][25].item<float>(), 1.0f);
+  EXPECT_FLOAT_EQ(b.targets[0][0][38][25].item<float>(), 0.0f);
+}
+
 TEST(GrConvNetTraining, LossIsZeroOnlyAtTheTargets) {
   const torch::Tensor y = torch::rand({2, 4, 16, 16});
   NetworkOutput exact{y.narrow(1, 0, 1), y.narrow(1, 1, 1), y.narrow(1, 2, 1), y.narrow(1, 3, 1)};
