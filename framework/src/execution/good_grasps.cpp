@@ -7,21 +7,6 @@
 #include "fewgrasp/execution/object_geometry.h"
 
 namespace fewgrasp::execution {
-namespace {
-
-constexpr double kScanStep = 0.0005;  // extent scan resolution (m), as the outcome model's
-
-// Length of the run of material of `o` through c along d at height z (0 if c is empty there).
-double extentAlong(const world::PlacedObject& o, const Eigen::Vector2d& c, const Eigen::Vector2d& d, double z,
-                   double limit) {
-  if (!partAt(o, c, z)) return 0;
-  double hi = 0, lo = 0;
-  while (hi < limit && partAt(o, c + (hi + kScanStep) * d, z)) hi += kScanStep;
-  while (-lo < limit && partAt(o, c + (lo - kScanStep) * d, z)) lo -= kScanStep;
-  return hi - lo + kScanStep;
-}
-
-}  // namespace
 
 void GoodGraspOptions::validate() const {
   auto need = [](bool ok, const std::string& key, double v, const std::string& what) {
@@ -48,11 +33,12 @@ std::vector<world::ObjectGrasp> goodGrasps(const world::ObjectModel& model, cons
     const std::optional<double> top = topOf(o, c);
     if (!top) continue;
     const double z = graspTipHeight(*top, options.finger_depth_m);
+    const std::optional<int> part = partAt(o, c, z);
+    if (!part) continue;  // nothing at tip height under the centre (a raised wing)
     for (int k = 0; k < options.angles; ++k) {
       const double angle = M_PI * k / options.angles;
       const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
-      const double extent = extentAlong(o, c, d, z, max_width);
-      if (extent <= 0) continue;  // nothing at tip height under the centre (a raised wing)
+      const double extent = materialRun(o, c, d, z, 0.0, max_width);
       const double width = extent + options.width_margin_m;
       if (width > max_width) continue;
       InstanceGrasp g;
@@ -66,7 +52,7 @@ std::vector<world::ObjectGrasp> goodGrasps(const world::ObjectModel& model, cons
       og.top_m = *top;
       og.closing_angle_rad = angle;
       og.width_m = width;
-      og.part = model.parts[std::size_t(*partAt(o, c, z))].name;
+      og.part = model.parts[std::size_t(*part)].name;
       out.push_back(og);
     }
   }

@@ -63,14 +63,6 @@ LineHit firstMaterial(const world::Scene& scene, const Eigen::Vector2d& c, const
   return {};
 }
 
-// Extent of object `i` along the grasp line at height z, as the run of material through s.
-double runWidth(const world::PlacedObject& o, const Eigen::Vector2d& c, const Eigen::Vector2d& d, double z, double s) {
-  double lo = s, hi = s;
-  while (hi - s < 0.3 && partAt(o, c + (hi + kStep) * d, z)) hi += kStep;
-  while (s - lo < 0.3 && partAt(o, c + (lo - kStep) * d, z)) lo -= kStep;
-  return hi - lo + kStep;
-}
-
 // Highest surface (and its object) above the samples.
 std::pair<double, int> highestAbove(const world::Scene& scene, const std::vector<Eigen::Vector2d>& samples) {
   double top = 0;
@@ -136,7 +128,7 @@ GraspOutcome evaluateGrasp(const world::Scene& scene, const GripperModel& g, con
       o.status = GraspStatus::TooNarrow;
       o.object = hit;
       o.part = scene.objects[std::size_t(hit)].model->parts[std::size_t(target.part)].name;
-      o.part_width_m = runWidth(scene.objects[std::size_t(hit)], c, d, z, target.s);
+      o.part_width_m = materialRun(scene.objects[std::size_t(hit)], c, d, z, target.s);
       o.reason = o.part_width_m < w
                      // The part on the grasp line fits; the finger's pad meets the object beside
                      // that line (a peg's wider knob next to its shaft).

@@ -17,6 +17,15 @@ std::optional<int> partAt(const world::PlacedObject& o, const Eigen::Vector2d& x
   return std::nullopt;
 }
 
+double materialRun(const world::PlacedObject& o, const Eigen::Vector2d& c, const Eigen::Vector2d& d, double z,
+                   double s, double limit) {
+  constexpr double kStep = 0.0005;  // the outcome model's grasp-line resolution
+  double lo = s, hi = s;
+  while (hi - s < limit && partAt(o, c + (hi + kStep) * d, z)) hi += kStep;
+  while (s - lo < limit && partAt(o, c + (lo - kStep) * d, z)) lo -= kStep;
+  return hi - lo + kStep;
+}
+
 std::optional<double> topOf(const world::PlacedObject& o, const Eigen::Vector2d& xy) {
   const Eigen::Vector2d q = o.pose.toObject(xy);
   std::optional<double> best;

@@ -17,7 +17,7 @@ policy:
 training:
   dataset: ../../../build-grconv/datasets/default
   split: train
-  steps: 400              # ~10 s per batch of 8 here with 2 threads (the labels are long YAML files)
+  steps: 400              # ~8 s per batch of 8 here with 2 threads
   batch_size: 8
   learning_rate: 0.001
   learning_rate_milestones: [300]   # then 1e-4, to settle

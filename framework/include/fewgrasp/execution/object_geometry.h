@@ -14,6 +14,12 @@ namespace fewgrasp::execution {
 /// Returns the part index, or nullopt.
 std::optional<int> partAt(const world::PlacedObject& o, const Eigen::Vector2d& xy, double z);
 
+/// Length of the run of material of object `o` along unit direction `d` through the point
+/// c + s * d (which must have material at height z), scanning at most `limit` each way in
+/// 0.5 mm steps: the part's extent along a grasp line at tip height.
+double materialRun(const world::PlacedObject& o, const Eigen::Vector2d& c, const Eigen::Vector2d& d, double z,
+                   double s, double limit = 0.3);
+
 /// Height of the top of object `o` at robot-frame xy above the table, or nullopt outside it.
 std::optional<double> topOf(const world::PlacedObject& o, const Eigen::Vector2d& xy);
 
