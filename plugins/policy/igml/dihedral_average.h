@@ -29,4 +29,11 @@ torch::Tensor dihedralAverage(const torch::Tensor& x, const PrimitiveChannels& l
                               const std::function<torch::Tensor(const torch::Tensor&)>& predict,
                               bool one_batch = false);
 
+/// The eight symmetries of a support batch: images `x` [N, C, S, S] and their label maps `y`
+/// [N, branches * (n + m), s, s] turned and mirrored together, the orientation maps moved to
+/// the bins of the turned image. Returns [8N, ...] both, the untouched batch first. Throws
+/// UsageError as dihedralAverage does, or when x and y disagree on N.
+std::pair<torch::Tensor, torch::Tensor> dihedralViews(const torch::Tensor& x, const torch::Tensor& y,
+                                                      const PrimitiveChannels& layout);
+
 }  // namespace fewgrasp::igml

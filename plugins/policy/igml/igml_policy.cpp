@@ -31,6 +31,10 @@ plugin::ParamSchema IgmlPolicy::schema(Variant variant) {
          "dihedral: predict each query also turned and mirrored (the 8 symmetries of the square, 8x the cost) and "
          "average the maps mapped back; none: one pass, as the paper")
       .oneOf({"none", "dihedral"});
+  s.text("support_augmentation", std::string("none"),
+         "dihedral: adapt on each support image also turned and mirrored, with its labels (8x the support "
+         "batch); none: the support set as given, as the paper")
+      .oneOf({"none", "dihedral"});
   s.integer("threads", 1, "torch threads").range(1, 64);
   s.integer("init_seed", 0, "seed of the initial weights when no checkpoint is given").atLeast(0);
   return s;
@@ -51,6 +55,7 @@ IgmlPolicy::IgmlPolicy(const plugin::Params& p, Variant variant) : variant_(vari
   inner_.scope = p.get<std::string>("adapt") == "all" ? AdaptScope::All : AdaptScope::Head;
   inner_.loss = {p.get<double>("adaptive_kappa"), p.get<double>("adaptive_alpha"), p.get<double>("adaptive_nu")};
   dihedral_ = p.get<std::string>("test_time_augmentation") == "dihedral";
+  dihedral_support_ = p.get<std::string>("support_augmentation") == "dihedral";
   learning::setTorchThreads(p.get<int>("threads"));
   learning::seedTorch(std::uint64_t(p.get<std::int64_t>("init_seed")));
   theta_ = net_->initialWeights();
@@ -102,6 +107,8 @@ std::pair<torch::Tensor, torch::Tensor> IgmlPolicy::supportTensors(const Support
 
 void IgmlPolicy::adapt(const SupportSet& support) {
   auto [x, y] = supportTensors(support);
+  if (dihedral_support_)
+    std::tie(x, y) = dihedralViews(x, y, {net_->config().branches, labels_.layout.orientations, labels_.layout.widths});
   phi_ = igml::adapt(*net_, theta_, x, y, inner_, /*create_graph=*/false, rates_).weights;
   adapted_ = true;
 }

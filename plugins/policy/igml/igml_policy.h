@@ -59,6 +59,7 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   LabelGeometry labels_;
   std::vector<torch::Tensor> theta_, phi_, rates_;
   bool dihedral_ = false;  ///< test_time_augmentation: dihedral
+  bool dihedral_support_ = false;  ///< support_augmentation: dihedral
   bool adapted_ = false;
 };
 

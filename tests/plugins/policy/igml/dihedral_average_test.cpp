@@ -84,4 +84,27 @@ TEST(DihedralAverage, RefusesAnOddNumberOfBinsAndANonSquareImage) {
 }
 
 }  // namespace
+TEST(DihedralViews, EachTurnedLabelMapIsWhatTheTurnedImageShows) {
+  // Support labels turned and mirrored with their image: in every view the lit cell, bin and
+  // width are those the geometry of the turned image gives (readGeometry on that view).
+  const torch::Tensor x = imageWith(12, 36, 2, 53);  // 30 degrees as seen, in cell (1, 4)
+  const torch::Tensor y = readGeometry(x, 1);
+  const auto [xs, ys] = dihedralViews(x, y, kLayout);
+  ASSERT_EQ(xs.size(0), 8);
+  ASSERT_EQ(ys.size(0), 8);
+  EXPECT_TRUE(torch::equal(xs[0], x[0])) << "the untouched batch first";
+  EXPECT_TRUE(torch::equal(ys[0], y[0]));
+  int moved = 0;
+  for (int v = 0; v < 8; ++v) {
+    const torch::Tensor expected = readGeometry(xs.narrow(0, v, 1), 1)[0];
+    EXPECT_TRUE(torch::equal(ys[v], expected)) << "view " << v;
+    moved += torch::equal(ys[v], y[0]) ? 0 : 1;
+  }
+  EXPECT_EQ(moved, 7) << "every other view moves the label";
+  // Averaging the eight views' labels mapped back gives the original labels.
+  const torch::Tensor back = dihedralAverage(x, kLayout, [&](const torch::Tensor&) { return ys; }, true);
+  EXPECT_TRUE(torch::allclose(back, y));
+  EXPECT_THROW(dihedralViews(x, torch::zeros({2, 9, kCells, kCells}), kLayout), UsageError);
+}
+
 }  // namespace fewgrasp::igml
