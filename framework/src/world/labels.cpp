@@ -48,14 +48,15 @@ ImageGrasp imageGrasp(const Scene& scene, std::size_t index, const ObjectGrasp& 
 
 std::vector<ImageGrasp> shownGrasps(const Scene& scene, std::size_t index, const std::vector<ObjectGrasp>& grasps,
                                     const CameraModel& camera, const cv::Mat& instances, const cv::Mat& depth) {
-  if (!instances.empty() && (instances.cols != camera.intrinsics().width || instances.rows != camera.intrinsics().height || instances.type() != CV_8UC1))
-    throw UsageError("shownGrasps: the instance map is " + std::to_string(instances.cols) + "x" +
-                     std::to_string(instances.rows) + " (type " + std::to_string(instances.type()) + "); expected " +
-                     std::to_string(camera.intrinsics().width) + "x" + std::to_string(camera.intrinsics().height) + " CV_8UC1");
-  if (!depth.empty() && (depth.cols != camera.intrinsics().width || depth.rows != camera.intrinsics().height || depth.type() != CV_32FC1))
-    throw UsageError("shownGrasps: the depth image is " + std::to_string(depth.cols) + "x" + std::to_string(depth.rows) +
-                     " (type " + std::to_string(depth.type()) + "); expected the camera's size, CV_32FC1");
   const int W = camera.intrinsics().width, H = camera.intrinsics().height;
+  const auto checkMap = [&](const cv::Mat& m, int type, const std::string& what, const std::string& type_name) {
+    if (!m.empty() && (m.cols != W || m.rows != H || m.type() != type))
+      throw UsageError("shownGrasps: the " + what + " is " + std::to_string(m.cols) + "x" + std::to_string(m.rows) +
+                       " (type " + std::to_string(m.type()) + "); expected " + std::to_string(W) + "x" +
+                       std::to_string(H) + " " + type_name);
+  };
+  checkMap(instances, CV_8UC1, "instance map", "CV_8UC1");
+  checkMap(depth, CV_32FC1, "depth image", "CV_32FC1");
   std::vector<ImageGrasp> out;
   for (const ObjectGrasp& og : grasps) {
     ImageGrasp g = imageGrasp(scene, index, og, camera);

@@ -75,7 +75,8 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       validation.push_back(validation_pool[order[i]]->load(data.camera()));
   }
 
-  if (o.labels == "good") {
+  const bool with_good = o.labels == "good";
+  if (with_good) {
     // A dataset written before good grasps were labelled would silently train on the
     // designated points alone: say so instead.
     bool any = false;
@@ -153,7 +154,7 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       dataset::ExampleData e = pool[std::size_t(rng.integer(0, std::int64_t(pool.size()) - 1))]->load(data.camera());
       batch.push_back(o.augment ? augmenter.apply(e, rng) : std::move(e));
     }
-    const Batch b = makeBatch(batch, input_size_, targets, o.labels == "good");
+    const Batch b = makeBatch(batch, input_size_, targets, with_good);
     net_->train();
     for (auto& group : adam.param_groups())
       static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learning_rate.at(step));
@@ -166,7 +167,7 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
     running = std::isnan(running) ? l : 0.9 * running + 0.1 * l;
     double val = std::numeric_limits<double>::quiet_NaN();
     if (o.validate_every > 0 && (step % std::size_t(o.validate_every) == 0 || done + 1 == this_run)) {
-      val = indiscriminateSuccess(*this, validation, o.labels == "good");
+      val = indiscriminateSuccess(*this, validation, with_good);
       last_message = "validation success " + fmt(100 * val, 3) + "% on " + std::to_string(validation.size()) +
                      " held-out examples at step " + std::to_string(step);
       spdlog::info("grconvnet: {}", last_message);

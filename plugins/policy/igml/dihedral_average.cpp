@@ -16,6 +16,12 @@ int originalChannel(int c, int k, bool mirror, int n) {
   return (((mirror ? -shifted : shifted) % n) + n) % n;
 }
 
+// View (mirror, k) of a batch: mirrored left-right (u -> S-1-u) or not, then k quarter turns
+// counter-clockwise as seen. Contiguous: a convolution over a turned view's strides is slow.
+torch::Tensor turnedView(const torch::Tensor& t, bool mirror, int k) {
+  return torch::rot90(mirror ? t.flip({3}) : t, k, {2, 3}).contiguous();
+}
+
 void checkBins(int n) {
   if (n % 2 != 0)
     throw UsageError("dihedral test-time augmentation: " + std::to_string(n) +
@@ -34,8 +40,8 @@ std::pair<torch::Tensor, torch::Tensor> dihedralViews(const torch::Tensor& x, co
   std::vector<torch::Tensor> xs, ys;
   for (int mirror = 0; mirror < 2; ++mirror)
     for (int k = 0; k < 4; ++k) {
-      xs.push_back(torch::rot90(mirror ? x.flip({3}) : x, k, {2, 3}).contiguous());
-      const torch::Tensor turned = torch::rot90(mirror ? y.flip({3}) : y, k, {2, 3});
+      xs.push_back(turnedView(x, mirror, k));
+      const torch::Tensor turned = turnedView(y, mirror, k);
       std::vector<torch::Tensor> channels;
       for (int b = 0; b < layout.branches; ++b)
         for (int c = 0; c < per; ++c) channels.push_back(turned.select(1, b * per + originalChannel(c, k, mirror, n)));
@@ -51,11 +57,10 @@ torch::Tensor dihedralAverage(const torch::Tensor& x, const PrimitiveChannels& l
                      c10::str(x.sizes()));
   const int n = layout.orientations, per = layout.orientations + layout.widths;
   checkBins(n);
-  // The eight views T(x): mirror left-right (u -> S-1-u) or not, then k quarter turns
-  // counter-clockwise as seen. Contiguous: a convolution over a turned view's strides is slow.
+  // The eight views T(x), in the order dihedralViews gives them.
   std::vector<torch::Tensor> views;
   for (int mirror = 0; mirror < 2; ++mirror)
-    for (int k = 0; k < 4; ++k) views.push_back(torch::rot90(mirror ? x.flip({3}) : x, k, {2, 3}).contiguous());
+    for (int k = 0; k < 4; ++k) views.push_back(turnedView(x, mirror, k));
   std::vector<torch::Tensor> predicted;
   if (one_batch) {
     predicted = predict(torch::cat(views, 0)).split(1, 0);

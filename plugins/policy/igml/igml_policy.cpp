@@ -6,7 +6,6 @@
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/learning/seed.h"
 #include "fewgrasp/learning/tensor.h"
-#include "dihedral_average.h"
 
 namespace fewgrasp::igml {
 
@@ -105,10 +104,14 @@ std::pair<torch::Tensor, torch::Tensor> IgmlPolicy::supportTensors(const Support
   return {learning::imagesToBatch(images, input_), torch::stack(labels)};
 }
 
+PrimitiveChannels IgmlPolicy::primitiveChannels() const {
+  return {net_->config().branches, labels_.layout.orientations, labels_.layout.widths};
+}
+
 void IgmlPolicy::adapt(const SupportSet& support) {
   auto [x, y] = supportTensors(support);
   if (dihedral_support_)
-    std::tie(x, y) = dihedralViews(x, y, {net_->config().branches, labels_.layout.orientations, labels_.layout.widths});
+    std::tie(x, y) = dihedralViews(x, y, primitiveChannels());
   phi_ = igml::adapt(*net_, theta_, x, y, inner_, /*create_graph=*/false, rates_).weights;
   adapted_ = true;
 }
@@ -127,8 +130,7 @@ GraspMaps IgmlPolicy::predict(const RgbdImage& image) {
   const torch::Tensor x = learning::imageToTensor(image, input_).unsqueeze(0);
   const auto probabilities = [&](const torch::Tensor& in) { return torch::sigmoid(logits(in)); };
   const torch::Tensor p =
-      (dihedral_ ? dihedralAverage(x, {net_->config().branches, labels_.layout.orientations, labels_.layout.widths},
-                                   probabilities, /*one_batch=*/net_->config().norm != Norm::Batch)
+      (dihedral_ ? dihedralAverage(x, primitiveChannels(), probabilities, /*one_batch=*/net_->config().norm != Norm::Batch)
                  : probabilities(x))[0];
   GraspMaps maps;
   maps.encoding = MapEncoding::GraspPrimitives;

@@ -10,6 +10,7 @@
 #include "fewgrasp/plugin/params.h"
 #include "fewgrasp/policy/policy.h"
 #include "fewgrasp/policy/trainable.h"
+#include "dihedral_average.h"
 #include "labels.h"
 #include "maml.h"
 #include "network.h"
@@ -52,6 +53,9 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   torch::Tensor logits(const torch::Tensor& x) const;
 
  private:
+  /// The channel layout of this network's maps, for the dihedral views.
+  PrimitiveChannels primitiveChannels() const;
+
   Variant variant_;
   learning::InputChannels input_;
   std::unique_ptr<Network> net_;
