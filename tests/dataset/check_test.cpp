@@ -74,6 +74,19 @@ TEST(Check, ReportsEveryProblemWithFileLineKeyAndValue) {
   }
   // 7. a task naming an object that does not exist
   replaceInFile(d / "test2" / "task_000" / "task.yaml", "object: ", "object: ghost_");
+  // 8. a good grasp (line 2 of its CSV) with an angle out of range, 9. a row that is not a number
+  const fs::path good = d / "noise" / "task_000" / "s00_good_grasps.csv";
+  {
+    std::string text = readTextFile(good);
+    const auto row2 = text.find('\n') + 1, row3 = text.find('\n', row2) + 1;
+    std::string row = text.substr(row2, row3 - row2);
+    const auto angle = row.rfind(',', row.rfind(',') - 1) + 1;  // the fifth field
+    row.replace(angle, row.rfind(',') - angle, "181.00");
+    std::string bad = text.substr(row2, row3 - row2);
+    bad.replace(bad.rfind(',') + 1, std::string::npos, "wide\n");
+    text = text.substr(0, row2) + row + bad + text.substr(row3);
+    std::ofstream(good, std::ios::binary) << text;
+  }
 
   const CheckReport r = check(d);
   EXPECT_FALSE(r.ok());
@@ -84,7 +97,9 @@ TEST(Check, ReportsEveryProblemWithFileLineKeyAndValue) {
   EXPECT_TRUE(reported(r, "e001_label.yaml", "outside the 448x448 image")) << dump(r);
   EXPECT_TRUE(reported(r, "e001_label.yaml", "off its object")) << dump(r);
   EXPECT_TRUE(reported(r, "test2/task_000/task.yaml", "'ghost_")) << dump(r);
-  EXPECT_GE(r.problems.size(), 7u);
+  EXPECT_TRUE(reported(r, "noise/task_000/s00_good_grasps.csv", "angle 181.00 is out of range", 2)) << dump(r);
+  EXPECT_TRUE(reported(r, "noise/task_000/s00_good_grasps.csv", "width: value 'wide' is not a number", 3)) << dump(r);
+  EXPECT_GE(r.problems.size(), 9u);
 }
 
 TEST(Check, NotADatasetFolder) {

@@ -206,7 +206,7 @@ TEST(Example, GoodGraspsLabelTheObjectsWhereThePictureShowsThem) {
   EXPECT_GT(labelled, objects / 2) << "most objects have grasps the outcome model holds";
 }
 
-TEST(WriteExample, GoodGraspsRoundTripWithoutAPointAndAnglesStayBelow180) {
+TEST(WriteExample, GoodGraspsRoundTripInTheirOwnCsvAndAnglesStayBelow180) {
   const Dataset d = Dataset::open(dataset_test::smallDataset());
   ExampleData e = d.tasks("test1")[0].query[0].load(d.camera());
   ASSERT_FALSE(e.objects.empty());
@@ -215,17 +215,70 @@ TEST(WriteExample, GoodGraspsRoundTripWithoutAPointAndAnglesStayBelow180) {
   g.part = "body";
   g.point = -1;
   e.id = "x";
+  for (auto& o : e.objects) o.good_grasps.clear();
   e.objects[0].good_grasps = {g};
   e.objects[0].grasps.front().grasp.angle_deg = 179.9951;
   const fs::path folder = dataset_test::tempFolder("good_round_trip");
   const Example files = writeExample(e, folder, "x");
-  EXPECT_EQ(bytes(files.label).find("point: -1"), std::string::npos) << "good grasps are written without a point";
-  Example loadable = files;
-  const ExampleData back = loadable.load(d.camera());
+  EXPECT_EQ(bytes(files.label).find("body, x: 100.00"), std::string::npos) << "good grasps are not in the label YAML";
+  EXPECT_EQ(bytes(files.good_grasps),
+            "object,part,x,y,angle,width\n" + e.objects[0].object_id + ",body,100.00,120.00,0.00,40.00\n");
+  const ExampleData back = files.load(d.camera());
   ASSERT_EQ(back.objects[0].good_grasps.size(), 1u);
-  EXPECT_EQ(back.objects[0].good_grasps[0].point, -1);
+  EXPECT_EQ(back.objects[0].good_grasps[0].point, -1) << "a good grasp is not a designated point";
   EXPECT_EQ(back.objects[0].good_grasps[0].part, "body");
   EXPECT_NEAR(back.objects[0].good_grasps[0].grasp.x, 100.0, 1e-9);
   EXPECT_NEAR(back.objects[0].good_grasps[0].grasp.angle_deg, 0.0, 1e-9) << "179.999 written as 0.00, not 180.00";
   EXPECT_NEAR(back.objects[0].grasps.front().grasp.angle_deg, 0.0, 1e-9);
+  for (std::size_t i = 1; i < back.objects.size(); ++i) EXPECT_TRUE(back.objects[i].good_grasps.empty());
+
+  // Without good grasps no CSV is written, and the example loads without one.
+  for (auto& o : e.objects) o.good_grasps.clear();
+  const Example plain = writeExample(e, dataset_test::tempFolder("no_good_grasps"), "x");
+  EXPECT_FALSE(fs::exists(plain.good_grasps));
+  EXPECT_TRUE(plain.load(d.camera()).objects[0].good_grasps.empty());
+}
+
+TEST(Example, ABadGoodGraspRowIsAnInputErrorNamingFileLineAndValue) {
+  const Dataset d = Dataset::open(dataset_test::smallDataset());
+  const ExampleData e = d.tasks("test1")[0].query[0].load(d.camera());
+  const fs::path folder = dataset_test::tempFolder("bad_good_grasps");
+  const Example files = writeExample(e, folder, "q00");
+  const auto expectError = [&](const std::string& csv, const std::string& what) {
+    std::ofstream(files.good_grasps, std::ios::binary) << csv;
+    try {
+      files.load(d.camera());
+      ADD_FAILURE() << "no error for " << csv;
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find(what), std::string::npos) << err.what();
+    }
+  };
+  const std::string header = "object,part,x,y,angle,width\n";
+  expectError(header + "ghost_001,body,1,2,3,4\n", "q00_good_grasps.csv:2: object 'ghost_001' is not in the example's label file");
+  expectError(header + e.objects[0].object_id + ",body,1,2,3\n", "q00_good_grasps.csv:2: 5 fields; expected 6");
+  expectError(header + e.objects[0].object_id + ",body,1,2,3,4\n" + e.objects[0].object_id + ",body,1,2,3e,4\n",
+              "q00_good_grasps.csv:3: angle: value '3e' is not a number");
+  expectError("x,y\n", "q00_good_grasps.csv:1: header is 'x,y'; expected 'object,part,x,y,angle,width'");
+  expectError("", "q00_good_grasps.csv: file is empty");
+}
+
+TEST(Example, ALabelOfTheOldLayoutWithGoodGraspsInsideSaysWhereTheyGo) {
+  const Dataset d = Dataset::open(dataset_test::smallDataset());
+  const ExampleData e = d.tasks("test1")[0].query[0].load(d.camera());
+  const Example files = writeExample(e, dataset_test::tempFolder("old_good_grasps"), "q00");
+  std::string text = bytes(files.label);
+  const auto grasps = text.find("    grasps:");
+  ASSERT_NE(grasps, std::string::npos);
+  text.insert(grasps, "    good_grasps:\n      - {part: body, x: 1.00, y: 2.00, angle: 3.00, width: 4.00}\n");
+  std::ofstream(files.label, std::ios::binary) << text;
+  try {
+    files.load(d.camera());
+    ADD_FAILURE() << "no error for good_grasps inside the label";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("q00_label.yaml"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("objects[0].good_grasps: good grasps are read from <stem>_good_grasps.csv"),
+              std::string::npos)
+        << err.what();
+    EXPECT_EQ(std::string(err.what()).find("unknown key"), std::string::npos) << "one message for one mistake: " << err.what();
+  }
 }

@@ -77,18 +77,18 @@ cv::Mat readImage(Checker& c, const fs::path& f, int type, const char* what, con
 }
 
 void checkGrasp(Checker& c, const fs::path& f, const std::string& where, const GraspLabel& g, const cv::Mat& inst,
-                int instance, bool on_object, const CameraModel* camera, const cv::Mat& depth) {
+                int instance, bool on_object, const CameraModel* camera, const cv::Mat& depth, int line = 0) {
   const int W = inst.cols, H = inst.rows;
   const auto& p = g.grasp;
   if (!(p.x >= 0 && p.y >= 0 && p.x <= W - 1 && p.y <= H - 1)) {
     c.add(f, where + ": grasp at (" + detail::num(p.x, 2) + ", " + detail::num(p.y, 2) + ") is outside the " +
-                 std::to_string(W) + "x" + std::to_string(H) + " image");
+                 std::to_string(W) + "x" + std::to_string(H) + " image", line);
     return;
   }
   if (!(p.angle_deg >= 0 && p.angle_deg < 180))
-    c.add(f, where + ": angle " + detail::num(p.angle_deg, 2) + " is out of range; expected [0, 180) degrees");
+    c.add(f, where + ": angle " + detail::num(p.angle_deg, 2) + " is out of range; expected [0, 180) degrees", line);
   if (!(p.width_px > 0 && p.width_px <= 200))
-    c.add(f, where + ": width " + detail::num(p.width_px, 2) + " px is out of range; expected (0, 200] px");
+    c.add(f, where + ": width " + detail::num(p.width_px, 2) + " px is out of range; expected (0, 200] px", line);
   else if (camera && !depth.empty()) {
     // The opening must fit the gripper's 85 mm stroke at the depth where the grasp is.
     const float z = depth.at<std::uint16_t>(int(std::lround(p.y)), int(std::lround(p.x))) * float(detail::kDepthUnitM);
@@ -96,13 +96,13 @@ void checkGrasp(Checker& c, const fs::path& f, const std::string& where, const G
       const double w_m = camera->pixelsToMetres(p.width_px, z);
       if (w_m > 0.0875)
         c.add(f, where + ": width " + detail::num(p.width_px, 2) + " px is " + detail::num(w_m * 1000, 1) +
-                     " mm at depth " + detail::num(z, 3) + " m; expected at most 85 mm (the gripper stroke)");
+                     " mm at depth " + detail::num(z, 3) + " m; expected at most 85 mm (the gripper stroke)", line);
     }
   }
   if (g.second_point_px) {
     const auto& q = *g.second_point_px;
     if (!(q.x() >= 0 && q.y() >= 0 && q.x() <= W - 1 && q.y() <= H - 1))
-      c.add(f, where + ": p2 (" + detail::num(q.x(), 2) + ", " + detail::num(q.y(), 2) + ") is outside the image");
+      c.add(f, where + ": p2 (" + detail::num(q.x(), 2) + ", " + detail::num(q.y(), 2) + ") is outside the image", line);
   }
   if (on_object && !inst.empty()) {
     // On the object: the instance map shows it at the grasp pixel or right next to it.
@@ -115,7 +115,7 @@ void checkGrasp(Checker& c, const fs::path& f, const std::string& where, const G
       }
     if (!hit)
       c.add(f, where + ": grasp at (" + detail::num(p.x, 2) + ", " + detail::num(p.y, 2) +
-                   ") is off its object (instance " + std::to_string(instance) + " is not there)");
+                   ") is off its object (instance " + std::to_string(instance) + " is not there)", line);
   }
 }
 
@@ -226,6 +226,10 @@ CheckReport check(const fs::path& dir, bool progress) {
           ExampleData d;
           detail::readLabel(*cfg, d);
           c.addAll(*cfg);
+          std::vector<std::vector<int>> good_lines;  // CSV line of each good grasp, for the messages
+          if (fs::exists(e.good_grasps))
+            for (const auto& p : detail::readGoodGrasps(readTextFile(e.good_grasps), d, &good_lines))
+              c.add(e.good_grasps, p.message, p.line);
           const std::string stem = e.id.substr(e.id.rfind('/') + 1);
           if (d.id != stem) c.add(e.label, "id: value '" + d.id + "' differs from the file's example id '" + stem + "'");
           std::set<int> instances;
@@ -247,8 +251,8 @@ CheckReport check(const fs::path& dir, bool progress) {
               checkGrasp(c, e.label, where + ".target_grasps[" + std::to_string(gi) + "]", o.target_grasps[gi], inst,
                          o.instance, true, &info.camera, depth);
             for (std::size_t gi = 0; gi < o.good_grasps.size(); ++gi)
-              checkGrasp(c, e.label, where + ".good_grasps[" + std::to_string(gi) + "]", o.good_grasps[gi], inst,
-                         o.instance, true, &info.camera, depth);
+              checkGrasp(c, e.good_grasps, "good grasp of " + o.object_id, o.good_grasps[gi], inst, o.instance, true,
+                         &info.camera, depth, good_lines[oi][gi]);
           }
           for (int b = 0; b < 2; ++b)
             if (!d.target(b)) c.add(e.label, "objects: no object with branch " + std::to_string(b) + "; expected o1 and o2 in every example");

@@ -1,7 +1,10 @@
 #include "format.h"
 
+#include <charconv>
 #include <cmath>
+#include <map>
 #include <sstream>
+#include <string_view>
 
 #include "yaml_read.h"
 
@@ -13,6 +16,7 @@ std::string rgbName(const std::string& stem) { return stem + "_rgb.png"; }
 std::string depthName(const std::string& stem) { return stem + "_depth.png"; }
 std::string instancesName(const std::string& stem) { return stem + "_instances.png"; }
 std::string labelName(const std::string& stem) { return stem + "_label.yaml"; }
+std::string goodGraspsName(const std::string& stem) { return stem + "_good_grasps.csv"; }
 
 Example exampleFiles(const fs::path& folder, const std::string& split, const std::string& task, const std::string& stem) {
   Example e;
@@ -21,19 +25,22 @@ Example exampleFiles(const fs::path& folder, const std::string& split, const std
   e.depth = folder / depthName(stem);
   e.instances = folder / instancesName(stem);
   e.label = folder / labelName(stem);
+  e.good_grasps = folder / goodGraspsName(stem);
   return e;
 }
 
 namespace {
 
+// Angles are written to 2 decimals: 179.996 would read back as 180, outside [0, 180).
+double writtenAngle(double angle_deg) {
+  double angle = std::round(angle_deg * 100.0) / 100.0;
+  return angle >= 180.0 ? angle - 180.0 : angle;
+}
+
 void writeGrasp(std::ostringstream& o, const GraspLabel& g) {
-  // Written to 2 decimals: an angle of 179.996 would read back as 180, outside [0, 180).
-  double angle = std::round(g.grasp.angle_deg * 100.0) / 100.0;
-  if (angle >= 180.0) angle -= 180.0;
+  const double angle = writtenAngle(g.grasp.angle_deg);
   o << "      - {";
-  // A good grasp is not a designated point: it has no point key.
-  if (g.point >= 0) o << "point: " << g.point << ", ";
-  o << "part: " << g.part << ", x: " << num(g.grasp.x, 2) << ", y: " << num(g.grasp.y, 2)
+  o << "point: " << g.point << ", part: " << g.part << ", x: " << num(g.grasp.x, 2) << ", y: " << num(g.grasp.y, 2)
     << ", angle: " << num(angle, 2) << ", width: " << num(g.grasp.width_px, 2);
   if (g.second_point_px) o << ", p2: [" << num(g.second_point_px->x(), 2) << ", " << num(g.second_point_px->y(), 2) << "]";
   o << "}\n";
@@ -41,12 +48,12 @@ void writeGrasp(std::ostringstream& o, const GraspLabel& g) {
 
 const std::vector<std::string> kLabelKeys = {"format_version", "id", "clutter", "noise", "objects"};
 const std::vector<std::string> kObjectKeys = {"id", "family", "instance", "branch", "visible_fraction", "grasps",
-                                              "target_grasps", "good_grasps"};
+                                              "target_grasps"};
+const char* const kGoodGraspsHeader = "object,part,x,y,angle,width";
 const std::vector<std::string> kGraspKeys = {"point", "part", "x", "y", "angle", "width", "p2"};
 
-// `point_default`: the point of a grasp without a point key (-1: not a designated point).
 bool readGrasps(YamlConfig& cfg, const YAML::Node& obj, const std::string& key, const std::string& path,
-                std::vector<GraspLabel>& out, int point_default = 0) {
+                std::vector<GraspLabel>& out) {
   if (!isList(cfg, obj, key, path, false)) return true;
   int i = 0;
   for (const auto& g : obj[key]) {
@@ -54,7 +61,7 @@ bool readGrasps(YamlConfig& cfg, const YAML::Node& obj, const std::string& key, 
     if (!isMap(cfg, g, gp)) continue;
     cfg.checkKeys(g, gp, kGraspKeys);
     GraspLabel l;
-    l.point = int(readInt(cfg, g, "point", gp, point_default >= 0).value_or(point_default));
+    l.point = int(readInt(cfg, g, "point", gp).value_or(0));
     l.part = readString(cfg, g, "part", gp).value_or("");
     l.grasp.x = readDouble(cfg, g, "x", gp).value_or(0);
     l.grasp.y = readDouble(cfg, g, "y", gp).value_or(0);
@@ -90,12 +97,88 @@ std::string labelYaml(const ExampleData& e) {
       o << "    target_grasps:\n";
       for (const auto& g : ob.target_grasps) writeGrasp(o, g);
     }
-    if (!ob.good_grasps.empty()) {
-      o << "    good_grasps:\n";
-      for (const auto& g : ob.good_grasps) writeGrasp(o, g);
-    }
   }
   return o.str();
+}
+
+std::string goodGraspsCsv(const ExampleData& e) {
+  std::ostringstream o;
+  for (const auto& ob : e.objects)
+    for (const auto& g : ob.good_grasps)
+      o << ob.object_id << ',' << g.part << ',' << num(g.grasp.x, 2) << ',' << num(g.grasp.y, 2) << ','
+        << num(writtenAngle(g.grasp.angle_deg), 2) << ',' << num(g.grasp.width_px, 2) << '\n';
+  const std::string rows = o.str();
+  return rows.empty() ? rows : std::string(kGoodGraspsHeader) + "\n" + rows;
+}
+
+std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out, std::vector<std::vector<int>>* lines) {
+  std::vector<CsvProblem> problems;
+  std::map<std::string, std::size_t> by_id;
+  for (std::size_t i = 0; i < out.objects.size(); ++i) by_id[out.objects[i].object_id] = i;
+  if (lines) {
+    lines->assign(out.objects.size(), {});
+    for (std::size_t i = 0; i < out.objects.size(); ++i) (*lines)[i].assign(out.objects[i].good_grasps.size(), 0);
+  }
+  std::size_t pos = 0;
+  int line_no = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line_no == 1) {
+      if (line != kGoodGraspsHeader)
+        problems.push_back({1, "header is '" + std::string(line) + "'; expected '" + kGoodGraspsHeader + "'"});
+      continue;
+    }
+    if (line.empty()) continue;
+    std::vector<std::string_view> f;
+    for (std::size_t a = 0;;) {
+      const std::size_t b = line.find(',', a);
+      f.push_back(line.substr(a, b == std::string_view::npos ? std::string_view::npos : b - a));
+      if (b == std::string_view::npos) break;
+      a = b + 1;
+    }
+    if (f.size() != 6) {
+      problems.push_back({line_no, std::to_string(f.size()) + " fields; expected 6 (" + kGoodGraspsHeader + ")"});
+      continue;
+    }
+    const auto it = by_id.find(std::string(f[0]));
+    if (it == by_id.end()) {
+      problems.push_back({line_no, "object '" + std::string(f[0]) + "' is not in the example's label file"});
+      continue;
+    }
+    if (f[1].empty()) {
+      problems.push_back({line_no, "part is empty; expected the name of a part"});
+      continue;
+    }
+    static const char* const kColumns[] = {"object", "part", "x", "y", "angle", "width"};
+    double v[4];
+    bool ok = true;
+    for (int k = 0; k < 4 && ok; ++k) {
+      const std::string_view s = f[std::size_t(k + 2)];
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), v[k]);
+      if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v[k])) {
+        problems.push_back({line_no, std::string(kColumns[k + 2]) + ": value '" + std::string(s) + "' is not a number"});
+        ok = false;
+      }
+    }
+    if (!ok) continue;
+    GraspLabel g;
+    g.point = -1;  // a good grasp is not a designated point
+    g.part = std::string(f[1]);
+    g.grasp.x = v[0];
+    g.grasp.y = v[1];
+    g.grasp.angle_deg = v[2];
+    g.grasp.width_px = v[3];
+    g.grasp.score = 1.0;
+    out.objects[it->second].good_grasps.push_back(std::move(g));
+    if (lines) (*lines)[it->second].push_back(line_no);
+  }
+  if (line_no == 0) problems.push_back({0, "file is empty; expected the header '" + std::string(kGoodGraspsHeader) + "'"});
+  return problems;
 }
 
 bool readLabel(YamlConfig& cfg, ExampleData& out) {
@@ -116,7 +199,17 @@ bool readLabel(YamlConfig& cfg, ExampleData& out) {
     for (const auto& ob : root["objects"]) {
       const std::string p = "objects[" + std::to_string(i++) + "]";
       if (!isMap(cfg, ob, p)) continue;
-      cfg.checkKeys(ob, p, kObjectKeys);
+      if (ob["good_grasps"]) {
+        // Labels written on 2026-12-16 held them; say where they went rather than "unknown key".
+        cfg.problem(ob["good_grasps"], p + ".good_grasps",
+                    "good grasps are read from <stem>_good_grasps.csv, not from the label (dataset format of "
+                    "2026-12-17, docs/dataset-format.md); regenerate the dataset");
+        std::vector<std::string> keys = kObjectKeys;
+        keys.push_back("good_grasps");
+        cfg.checkKeys(ob, p, keys);
+      } else {
+        cfg.checkKeys(ob, p, kObjectKeys);
+      }
       ObjectLabel l;
       l.object_id = readString(cfg, ob, "id", p).value_or("");
       l.family = readString(cfg, ob, "family", p).value_or("");
@@ -129,7 +222,6 @@ bool readLabel(YamlConfig& cfg, ExampleData& out) {
       l.visible_fraction = readDouble(cfg, ob, "visible_fraction", p, false).value_or(1.0);
       readGrasps(cfg, ob, "grasps", p, l.grasps);
       readGrasps(cfg, ob, "target_grasps", p, l.target_grasps);
-      readGrasps(cfg, ob, "good_grasps", p, l.good_grasps, -1);
       if (l.branch >= 0 && l.target_grasps.empty())
         cfg.problem(ob, p + ".target_grasps", "target (branch " + std::to_string(l.branch) + ") without target_grasps; expected at least one");
       out.objects.push_back(std::move(l));

@@ -21,13 +21,30 @@ std::string rgbName(const std::string& stem);
 std::string depthName(const std::string& stem);
 std::string instancesName(const std::string& stem);
 std::string labelName(const std::string& stem);
-/// The four paths of an example in `folder`.
+std::string goodGraspsName(const std::string& stem);
+/// The paths of an example in `folder` (the good-grasp file may not exist).
 Example exampleFiles(const std::filesystem::path& folder, const std::string& split, const std::string& task,
                      const std::string& stem);
 
 std::string labelYaml(const ExampleData& example);
-/// Fills id, clutter, noise and objects (without masks). Returns false if problems were recorded.
+/// Fills id, clutter, noise and objects (without masks and good grasps). Returns false if
+/// problems were recorded.
 bool readLabel(YamlConfig& cfg, ExampleData& out);
+
+/// Every object's good grasps as CSV, one row each; empty if no object has any (then the
+/// file is not written). They are not in the label YAML because yaml-cpp takes about 20 ms
+/// for a label with hundreds of them, which halved the speed of meta-training.
+std::string goodGraspsCsv(const ExampleData& example);
+/// One problem of a good-grasp file: its line (1-based; 0 = the whole file) and message.
+struct CsvProblem {
+  int line = 0;
+  std::string message;
+};
+/// Appends the rows of a good-grasp file (`text`, read from `file`) to the good_grasps of the
+/// objects of `out`, which readLabel has filled; rows name their object by id. With `lines`,
+/// (*lines)[i][k] is the file line of good grasp k of object i.
+std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out,
+                                       std::vector<std::vector<int>>* lines = nullptr);
 
 std::string taskYaml(const Task& task, const std::vector<std::string>& support, const std::vector<std::string>& query,
                      const std::vector<std::string>& training, const std::vector<std::string>& held_out);

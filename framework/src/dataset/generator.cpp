@@ -67,6 +67,7 @@ Example writeExample(const ExampleData& e, const fs::path& folder, const std::st
   files.depth = folder / detail::depthName(stem);
   files.instances = folder / detail::instancesName(stem);
   files.label = folder / detail::labelName(stem);
+  files.good_grasps = folder / detail::goodGraspsName(stem);
   cv::Mat bgr;
   cv::cvtColor(e.image.rgb, bgr, cv::COLOR_RGB2BGR);
   writePng(files.rgb, bgr, compression);
@@ -81,6 +82,7 @@ Example writeExample(const ExampleData& e, const fs::path& folder, const std::st
   }
   writePng(files.instances, inst, compression);
   writeTextAtomically(files.label, detail::labelYaml(e));
+  if (const std::string good = detail::goodGraspsCsv(e); !good.empty()) writeTextAtomically(files.good_grasps, good);
   return files;
 }
 

@@ -97,7 +97,8 @@ struct Example {
   std::filesystem::path depth;      ///< 16-bit PNG, millimetres, 0 = no reading
   std::filesystem::path instances;  ///< 8-bit PNG, object instance index per pixel, 0 = table
   std::filesystem::path label;      ///< YAML label file
-  /// Reads images and label; throws InputError naming the file (and line) on any problem.
+  std::filesystem::path good_grasps;  ///< CSV of the objects' good grasps; optional (absent = none recorded)
+  /// Reads images and labels; throws InputError naming the file (and line) on any problem.
   /// `camera` is the dataset's camera.
   ExampleData load(const CameraModel& camera) const;
 };

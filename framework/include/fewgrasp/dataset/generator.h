@@ -30,7 +30,7 @@ GenerationSummary generate(const world::WorldConfig& config, const std::filesyst
 /// are labelled too.
 ExampleData toExampleData(const world::RenderedExample& example, execution::GoodGraspCache* good = nullptr);
 
-/// Writes one example's four files (rgb, depth, instances, label) as `stem`_*.
+/// Writes one example's files (rgb, depth, instances, label, and good grasps when it has any) as `stem`_*.
 /// Used by generate() and by recorders of real data.
 Example writeExample(const ExampleData& example, const std::filesystem::path& folder,
                      const std::string& stem, int png_compression = 1);
