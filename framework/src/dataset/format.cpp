@@ -115,10 +115,7 @@ std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out
   std::vector<CsvProblem> problems;
   std::map<std::string, std::size_t> by_id;
   for (std::size_t i = 0; i < out.objects.size(); ++i) by_id[out.objects[i].object_id] = i;
-  if (lines) {
-    lines->assign(out.objects.size(), {});
-    for (std::size_t i = 0; i < out.objects.size(); ++i) (*lines)[i].assign(out.objects[i].good_grasps.size(), 0);
-  }
+  if (lines) lines->assign(out.objects.size(), {});
   std::size_t pos = 0;
   int line_no = 0;
   while (pos < text.size()) {

@@ -41,8 +41,8 @@ struct CsvProblem {
   std::string message;
 };
 /// Appends the rows of a good-grasp file (`text`, read from `file`) to the good_grasps of the
-/// objects of `out`, which readLabel has filled; rows name their object by id. With `lines`,
-/// (*lines)[i][k] is the file line of good grasp k of object i.
+/// objects of `out`, which readLabel has filled (with no good grasps); rows name their object
+/// by id. With `lines`, (*lines)[i][k] is the file line of good grasp k of object i.
 std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out,
                                        std::vector<std::vector<int>>* lines = nullptr);
 
