@@ -228,8 +228,7 @@ CheckReport check(const fs::path& dir, bool progress) {
           c.addAll(*cfg);
           std::vector<std::vector<int>> good_lines;  // CSV line of each good grasp, for the messages
           if (fs::exists(e.good_grasps))
-            for (const auto& p : detail::readGoodGrasps(readTextFile(e.good_grasps), d, &good_lines))
-              c.add(e.good_grasps, p.message, p.line);
+            for (const auto& p : detail::readGoodGrasps(e.good_grasps, d, &good_lines)) c.add(p.file, p.message, p.line);
           const std::string stem = e.id.substr(e.id.rfind('/') + 1);
           if (d.id != stem) c.add(e.label, "id: value '" + d.id + "' differs from the file's example id '" + stem + "'");
           std::set<int> instances;

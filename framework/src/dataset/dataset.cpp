@@ -84,12 +84,10 @@ ExampleData Example::load(const CameraModel& camera) const {
   detail::readLabel(cfg, out);
   cfg.throwIfProblems();
   if (fs::exists(good_grasps)) {
-    const auto problems = detail::readGoodGrasps(readTextFile(good_grasps), out);
-    if (!problems.empty()) {
-      const auto& p = problems.front();
-      throw InputError(good_grasps.string() + (p.line > 0 ? ":" + std::to_string(p.line) : "") + ": " + p.message +
+    const auto problems = detail::readGoodGrasps(good_grasps, out);
+    if (!problems.empty())
+      throw InputError(problems.front().format() +
                        (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more problems)" : ""));
-    }
   }
   for (auto& o : out.objects) {
     o.mask = inst == o.instance;

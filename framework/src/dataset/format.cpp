@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "fewgrasp/core/atomic_file.h"
 #include "yaml_read.h"
 
 namespace fs = std::filesystem;
@@ -111,8 +112,10 @@ std::string goodGraspsCsv(const ExampleData& e) {
   return rows.empty() ? rows : std::string(kGoodGraspsHeader) + "\n" + rows;
 }
 
-std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out, std::vector<std::vector<int>>* lines) {
-  std::vector<CsvProblem> problems;
+std::vector<CheckProblem> readGoodGrasps(const fs::path& file, ExampleData& out, std::vector<std::vector<int>>* lines) {
+  const std::string text = readTextFile(file);
+  std::vector<CheckProblem> problems;
+  const auto problem = [&](int line, std::string message) { problems.push_back({file, line, std::move(message)}); };
   std::map<std::string, std::size_t> by_id;
   for (std::size_t i = 0; i < out.objects.size(); ++i) by_id[out.objects[i].object_id] = i;
   if (lines) lines->assign(out.objects.size(), {});
@@ -127,7 +130,7 @@ std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line_no == 1) {
       if (line != kGoodGraspsHeader)
-        problems.push_back({1, "header is '" + std::string(line) + "'; expected '" + kGoodGraspsHeader + "'"});
+        problem(1, "header is '" + std::string(line) + "'; expected '" + kGoodGraspsHeader + "'");
       continue;
     }
     if (line.empty()) continue;
@@ -139,16 +142,16 @@ std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out
       a = b + 1;
     }
     if (f.size() != 6) {
-      problems.push_back({line_no, std::to_string(f.size()) + " fields; expected 6 (" + kGoodGraspsHeader + ")"});
+      problem(line_no, std::to_string(f.size()) + " fields; expected 6 (" + kGoodGraspsHeader + ")");
       continue;
     }
     const auto it = by_id.find(std::string(f[0]));
     if (it == by_id.end()) {
-      problems.push_back({line_no, "object '" + std::string(f[0]) + "' is not in the example's label file"});
+      problem(line_no, "object '" + std::string(f[0]) + "' is not in the example's label file");
       continue;
     }
     if (f[1].empty()) {
-      problems.push_back({line_no, "part is empty; expected the name of a part"});
+      problem(line_no, "part is empty; expected the name of a part");
       continue;
     }
     static const char* const kColumns[] = {"object", "part", "x", "y", "angle", "width"};
@@ -158,7 +161,7 @@ std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out
       const std::string_view s = f[std::size_t(k + 2)];
       const auto r = std::from_chars(s.data(), s.data() + s.size(), v[k]);
       if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v[k])) {
-        problems.push_back({line_no, std::string(kColumns[k + 2]) + ": value '" + std::string(s) + "' is not a number"});
+        problem(line_no, std::string(kColumns[k + 2]) + ": value '" + std::string(s) + "' is not a number");
         ok = false;
       }
     }
@@ -174,7 +177,7 @@ std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out
     out.objects[it->second].good_grasps.push_back(std::move(g));
     if (lines) (*lines)[it->second].push_back(line_no);
   }
-  if (line_no == 0) problems.push_back({0, "file is empty; expected the header '" + std::string(kGoodGraspsHeader) + "'"});
+  if (line_no == 0) problem(0, "file is empty; expected the header '" + std::string(kGoodGraspsHeader) + "'");
   return problems;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "fewgrasp/dataset/check.h"
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/pipeline/yaml_config.h"
 #include "fewgrasp/world/catalogue.h"
@@ -32,19 +33,15 @@ std::string labelYaml(const ExampleData& example);
 bool readLabel(YamlConfig& cfg, ExampleData& out);
 
 /// Every object's good grasps as CSV, one row each; empty if no object has any (then the
-/// file is not written). They are not in the label YAML because yaml-cpp takes about 20 ms
+/// file is not written). They are not in the label YAML because yaml-cpp takes about 30 ms
 /// for a label with hundreds of them, which halved the speed of meta-training.
 std::string goodGraspsCsv(const ExampleData& example);
-/// One problem of a good-grasp file: its line (1-based; 0 = the whole file) and message.
-struct CsvProblem {
-  int line = 0;
-  std::string message;
-};
-/// Appends the rows of a good-grasp file (`text`, read from `file`) to the good_grasps of the
-/// objects of `out`, which readLabel has filled (with no good grasps); rows name their object
-/// by id. With `lines`, (*lines)[i][k] is the file line of good grasp k of object i.
-std::vector<CsvProblem> readGoodGrasps(const std::string& text, ExampleData& out,
-                                       std::vector<std::vector<int>>* lines = nullptr);
+/// Reads the good-grasp file `file` and appends its rows to the good_grasps of the objects of
+/// `out`, which readLabel has filled (with no good grasps); rows name their object by id.
+/// Returns every problem (file, line, message). With `lines`, (*lines)[i][k] is the file line
+/// of good grasp k of object i.
+std::vector<CheckProblem> readGoodGrasps(const std::filesystem::path& file, ExampleData& out,
+                                         std::vector<std::vector<int>>* lines = nullptr);
 
 std::string taskYaml(const Task& task, const std::vector<std::string>& support, const std::vector<std::string>& query,
                      const std::vector<std::string>& training, const std::vector<std::string>& held_out);

@@ -61,13 +61,8 @@ ExampleData toExampleData(const world::RenderedExample& ex, execution::GoodGrasp
 
 Example writeExample(const ExampleData& e, const fs::path& folder, const std::string& stem, int compression) {
   e.image.validate();
-  Example files;
-  files.id = stem;
-  files.rgb = folder / detail::rgbName(stem);
-  files.depth = folder / detail::depthName(stem);
-  files.instances = folder / detail::instancesName(stem);
-  files.label = folder / detail::labelName(stem);
-  files.good_grasps = folder / detail::goodGraspsName(stem);
+  Example files = detail::exampleFiles(folder, "", "", stem);
+  files.id = stem;  // the writer knows no split or task
   cv::Mat bgr;
   cv::cvtColor(e.image.rgb, bgr, cv::COLOR_RGB2BGR);
   writePng(files.rgb, bgr, compression);
