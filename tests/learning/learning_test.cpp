@@ -14,6 +14,7 @@
 #include "fewgrasp/learning/lr_schedule.h"
 #include "fewgrasp/learning/loss_curve.h"
 #include "fewgrasp/learning/tensor.h"
+#include "fewgrasp/learning/weight_average.h"
 
 namespace fs = std::filesystem;
 using namespace fewgrasp;
@@ -229,4 +230,30 @@ TEST(LossCurve, DrawsAZeroSuccessRateOnItsOwnAxis) {
       near_bottom += (std::abs(p[0] - 14) < 40 && std::abs(p[1] - 127) < 40 && std::abs(p[2] - 255) < 40);
     }
   EXPECT_GT(near_bottom, 20);
+}
+TEST(WeightAverage, TakesEveryKthStepFromTheFirstAndNothingWhenOff) {
+  WeightAverageOptions o;
+  EXPECT_FALSE(o.takes(0)) << "from = -1 is off";
+  EXPECT_FALSE(o.takes(100));
+  o.from = 30;
+  o.every = 10;
+  EXPECT_FALSE(o.takes(29));
+  EXPECT_TRUE(o.takes(30));
+  EXPECT_FALSE(o.takes(35));
+  EXPECT_TRUE(o.takes(40));
+}
+
+TEST(WeightAverage, MeanOfSnapshotsAndShapeChangeIsAnError) {
+  WeightAverage a;
+  EXPECT_TRUE(a.mean().empty());
+  torch::Tensor w = torch::tensor({1.0f, -2.0f}), b = torch::tensor({3.0f});
+  a.add({w, b});
+  w.add_(2.0f);  // the mean holds copies: changing the weights afterwards must not move it
+  a.add({w, b * 4});
+  a.add({w * 0, b * 0});
+  EXPECT_EQ(a.count(), 3);
+  EXPECT_TRUE(torch::allclose(a.mean()[0], torch::tensor({(1.0f + 3.0f + 0.0f) / 3, (-2.0f + 0.0f + 0.0f) / 3})));
+  EXPECT_TRUE(torch::allclose(a.mean()[1], torch::tensor({(3.0f + 12.0f) / 3})));
+  EXPECT_THROW(a.add({w}), std::invalid_argument);
+  EXPECT_THROW(a.add({w, torch::zeros({2})}), std::invalid_argument);
 }

@@ -68,7 +68,7 @@ void IgmlPolicy::loadWeights(const std::filesystem::path& file) {
   const learning::Checkpoint c = learning::loadCheckpoint(file);
   learning::requireMetadata(c, file, checkpointSignature());
   learning::NamedTensors named = net_->named(theta_);
-  learning::copyTensorsInto(c, file, named, {"adam.", "inner_rate."});
+  learning::copyTensorsInto(c, file, named, {"adam.", "inner_rate.", "average."});
   rates_.clear();
   const auto idx = adaptedIndices(*net_, inner_.scope);
   if (c.has("inner_rate.0")) {

@@ -20,6 +20,7 @@
 #include "fewgrasp/learning/lr_schedule.h"
 #include "fewgrasp/learning/seed.h"
 #include "fewgrasp/learning/tensor.h"
+#include "fewgrasp/learning/weight_average.h"
 #include "igml_policy.h"
 
 namespace fewgrasp::igml {
@@ -83,6 +84,7 @@ plugin::ParamSchema IgmlPolicy::trainingSchema() const {
   s.integer("validation_tasks", 6, "last train tasks held out of meta-training, validated on their held-out examples").range(0, 50);
   s.integer("validation_shots", 5, "support shots used by validation").range(1, 20);
   s.integer("validate_every", 250, "steps between validations (0 = only at the end)").atLeast(0);
+  learning::WeightAverageOptions::declare(s);
   s.integer("checkpoint_every", 100, "steps between resumable checkpoints (last.pt)").atLeast(1);
   s.integer("log_every", 10, "steps per loss-curve row").atLeast(1);
   s.integer("progress_seconds", 10, "seconds between progress lines").atLeast(1);
@@ -182,7 +184,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     const auto c = learning::loadCheckpoint(init);
     learning::requireMetadata(c, init, checkpointSignature());
     auto named = net_->named(theta_);
-    learning::copyTensorsInto(c, init, named, {"adam.", "inner_rate."});
+    learning::copyTensorsInto(c, init, named, {"adam.", "inner_rate.", "average."});
     if (!rates_.empty() && c.has("inner_rate.0"))
       for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = c.tensor("inner_rate." + std::to_string(k), init).clone();
     spdlog::info("starting from the weights of {}", init.string());
@@ -193,6 +195,11 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   params.insert(params.end(), rates_.begin(), rates_.end());
   adam.initialise(params);
   learning::LossCurve curve({"meta_loss", "adaptive_loss", "validation_success"});
+  const auto averaging = learning::WeightAverageOptions::read(p);
+  if (averaging.from >= std::int64_t(total_steps))
+    throw InputError(request.config_file.string() + ": training.average_from = " + std::to_string(averaging.from) +
+                     " must be below training.steps = " + std::to_string(total_steps) + " (or -1 for no averaging)");
+  learning::WeightAverage average;
   std::size_t step = 0;
   if (request.resume && std::filesystem::exists(last_path)) {
     const auto c = learning::loadCheckpoint(last_path);
@@ -204,8 +211,15 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       named.emplace_back("adam.m." + std::to_string(i), adam.m()[i]);
       named.emplace_back("adam.v." + std::to_string(i), adam.v()[i]);
     }
-    learning::copyTensorsInto(c, last_path, named);
+    learning::copyTensorsInto(c, last_path, named, {"average."});
     step = std::stoull(c.meta("step", "0"));
+    // The mean so far travels in last.pt, so a resumed run averages the same snapshots.
+    const std::int64_t averaged = std::stoll(c.meta("average_count", "0"));
+    if (averaging.enabled() && averaged > 0) {
+      std::vector<torch::Tensor> mean;
+      for (std::size_t i = 0; i < params.size(); ++i) mean.push_back(c.tensor("average." + std::to_string(i), last_path).clone());
+      average.restore(std::move(mean), averaged);
+    }
     adam.setSteps(std::stoll(c.meta("adam_step", "0")));
     if (std::filesystem::exists(csv_path)) {
       curve = learning::LossCurve::readCsv(csv_path);
@@ -219,21 +233,37 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = params[theta_.size() + k];
   };
   syncFromParams();
+  // Points θ and the rates at other weights of the same layout (the running mean).
+  auto useWeights = [&](const std::vector<torch::Tensor>& w) {
+    for (std::size_t i = 0; i < theta_.size(); ++i) theta_[i] = w[i];
+    for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = w[theta_.size() + k];
+  };
 
-  auto saveCheckpoint = [&](const std::filesystem::path& path, bool with_optimiser) {
+  // last.pt (with_optimiser) holds the current weights, the optimiser and the running mean;
+  // final.pt holds `weights` alone: the mean when averaging, else the current weights.
+  auto saveCheckpoint = [&](const std::filesystem::path& path, bool with_optimiser, const std::vector<torch::Tensor>& weights) {
     learning::Checkpoint c;
     c.metadata = meta;
     c.metadata["step"] = std::to_string(step);
     c.metadata["adam_step"] = std::to_string(adam.steps());
     c.metadata["elapsed_s"] = std::to_string(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count());
-    c.tensors = net_->named(theta_);
-    for (std::size_t k = 0; k < rates_.size(); ++k) c.tensors.emplace_back("inner_rate." + std::to_string(k), rates_[k]);
-    if (with_optimiser)
+    const std::vector<torch::Tensor> theta(weights.begin(), weights.begin() + std::ptrdiff_t(theta_.size()));
+    c.tensors = net_->named(theta);
+    for (std::size_t k = 0; k < rates_.size(); ++k)
+      c.tensors.emplace_back("inner_rate." + std::to_string(k), weights[theta_.size() + k]);
+    if (with_optimiser) {
       for (std::size_t i = 0; i < params.size(); ++i) {
         c.tensors.emplace_back("adam.m." + std::to_string(i), adam.m()[i]);
         c.tensors.emplace_back("adam.v." + std::to_string(i), adam.v()[i]);
       }
+      c.metadata["average_count"] = std::to_string(average.count());
+      for (std::size_t i = 0; i < average.mean().size(); ++i)
+        c.tensors.emplace_back("average." + std::to_string(i), average.mean()[i]);
+    } else if (average.count() > 0) {
+      c.metadata["averaged_from_step"] = std::to_string(averaging.from);
+      c.metadata["averaged_snapshots"] = std::to_string(average.count());
+    }
     learning::saveCheckpoint(path, c);
   };
 
@@ -311,6 +341,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     adam.setLearningRate(meta_lr.at(step));
     adam.step(params, grads);
     ++step;
+    if (averaging.takes(step)) average.add(params);
     const double tasks = p.get<int>("tasks_per_step");
     meta_sum += loss.item<double>() / tasks;
     adapt_sum += adaptive / tasks;
@@ -323,12 +354,16 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       window = 0;
     }
     if ((validate_every > 0 && step % validate_every == 0) || step == steps_this_run) {
+      // The last validation judges what final.pt will hold: the mean, when averaging.
+      const bool judge_mean = step == total_steps && average.count() > 0;
+      if (judge_mean) useWeights(average.mean());
       last_val = validate();
+      if (judge_mean) syncFromParams();
       curve.add(double(step), {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(), last_val});
       spdlog::info("step {}: validation success {:.1f}% on {} held-out tasks", step, 100.0 * last_val, val_tasks.size());
     }
     if (step % checkpoint_every == 0 || step == steps_this_run) {
-      saveCheckpoint(last_path, true);
+      saveCheckpoint(last_path, true, params);
       curve.writeCsv(csv_path);
       curve.writePng(png_path, meta["variant"] + " meta-training");
     }
@@ -345,7 +380,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   TrainingSummary s;
   s.steps = step;
   if (step >= total_steps) {
-    saveCheckpoint(final_path, false);
+    saveCheckpoint(final_path, false, average.count() > 0 ? average.mean() : params);
     s.final_checkpoint = final_path;
   } else {
     s.final_checkpoint = last_path;

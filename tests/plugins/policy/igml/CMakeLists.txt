@@ -9,3 +9,10 @@ fewgrasp_add_test(test_igml_dihedral
   SOURCES dihedral_average_test.cpp ${_igml}/dihedral_average.cpp
   LIBRARIES fewgrasp_learning)
 target_include_directories(test_igml_dihedral PRIVATE ${_igml})
+
+# train() end to end on the tiny dataset (the whole plugin compiled in).
+fewgrasp_add_test(test_igml_training
+  SOURCES igml_training_test.cpp ${_igml}/network.cpp ${_igml}/labels.cpp ${_igml}/loss.cpp ${_igml}/maml.cpp
+          ${_igml}/igml_policy.cpp ${_igml}/trainer.cpp ${_igml}/dihedral_average.cpp
+  LIBRARIES fewgrasp_learning)
+target_include_directories(test_igml_training PRIVATE ${_igml})

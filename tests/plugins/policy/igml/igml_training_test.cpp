@@ -1,0 +1,119 @@
+// IGML meta-training end to end on the tiny generated dataset: weight averaging survives an
+// interrupted run and final.pt holds the mean of the snapshots.
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/dataset/generator.h"
+#include "fewgrasp/learning/checkpoint.h"
+#include "fewgrasp/world/world_config.h"
+#include "igml_policy.h"
+
+namespace fewgrasp::igml {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path& tinyDataset() {
+  static const fs::path root = [] {
+    const fs::path r = fs::temp_directory_path() / "fewgrasp_igml_train_test";
+    fs::remove_all(r);
+    dataset::generate(world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml"),
+                      r / "tiny", false);
+    return r;
+  }();
+  return root;
+}
+
+plugin::Params smallPolicy() {
+  plugin::Params p = plugin::Params::defaults(IgmlPolicy::schema(Variant::P));
+  p.set("compact_channels", std::vector<std::int64_t>{4, 4, 4, 4});
+  p.set("head_channels", std::int64_t(4));
+  p.set("test_time_augmentation", std::string("none"));
+  return p;
+}
+
+TrainingRequest request(const IgmlPolicy& policy, const fs::path& out, std::int64_t average_from) {
+  plugin::Params t;
+  const plugin::ParamSchema schema = policy.trainingSchema();  // kept: specs() refers into it
+  for (const auto& spec : schema.specs())
+    if (spec.default_value) t.set(spec.name, *spec.default_value);
+  t.set("dataset", (tinyDataset() / "tiny").string());
+  t.set("steps", std::int64_t(4));
+  t.set("query_per_task", std::int64_t(2));
+  t.set("validation_tasks", std::int64_t(1));
+  t.set("validate_every", std::int64_t(0));
+  t.set("checkpoint_every", std::int64_t(1));
+  t.set("learn_inner_lr", true);
+  t.set("average_from", average_from);
+  t.set("average_every", std::int64_t(1));
+  TrainingRequest r;
+  r.params = t;
+  r.output_dir = out;
+  r.seed = 3;
+  r.config_file = out / "train.yaml";
+  return r;
+}
+
+/// Every weight and learned rate of a checkpoint, in the checkpoint's order, optimiser and
+/// running mean left out.
+std::vector<torch::Tensor> weightsOf(const fs::path& file) {
+  std::vector<torch::Tensor> w;
+  for (const auto& [name, t] : learning::loadCheckpoint(file).tensors)
+    if (name.rfind("adam.", 0) != 0 && name.rfind("average.", 0) != 0) w.push_back(t);
+  return w;
+}
+
+TEST(IgmlTraining, FinalCheckpointIsTheMeanOfTheSnapshotsAlsoAcrossAResume) {
+  // One run straight through: snapshots after steps 2, 3 and 4 are averaged.
+  IgmlPolicy straight(smallPolicy(), Variant::P);
+  const TrainingSummary s = straight.train(request(straight, tinyDataset() / "straight", 2));
+  ASSERT_EQ(s.steps, 4u);
+  const learning::Checkpoint final_ckpt = learning::loadCheckpoint(s.final_checkpoint);
+  EXPECT_EQ(final_ckpt.meta("averaged_snapshots"), "3");
+  EXPECT_EQ(final_ckpt.meta("averaged_from_step"), "2");
+
+  // The same run stopped after each step and resumed: the weights after steps 2, 3 and 4.
+  std::vector<std::vector<torch::Tensor>> snapshots;
+  for (int stop = 1; stop <= 4; ++stop) {
+    IgmlPolicy part(smallPolicy(), Variant::P);
+    TrainingRequest r = request(part, tinyDataset() / "stepwise", 2);
+    r.resume = stop > 1;
+    r.max_steps = 1;
+    ASSERT_EQ(part.train(r).steps, std::size_t(stop));
+    if (stop >= 2) snapshots.push_back(weightsOf(tinyDataset() / "stepwise" / "last.pt"));
+  }
+  const auto straight_mean = weightsOf(s.final_checkpoint);
+  const auto resumed_mean = weightsOf(tinyDataset() / "stepwise" / "final.pt");
+  ASSERT_EQ(straight_mean.size(), snapshots[0].size());
+  ASSERT_EQ(resumed_mean.size(), snapshots[0].size());
+  bool last_differs = false;
+  for (std::size_t i = 0; i < straight_mean.size(); ++i) {
+    const torch::Tensor mean = (snapshots[0][i] + snapshots[1][i] + snapshots[2][i]) / 3.0;
+    EXPECT_TRUE(torch::allclose(straight_mean[i], mean, 1e-5, 1e-6)) << "tensor " << i;
+    EXPECT_TRUE(torch::allclose(resumed_mean[i], straight_mean[i], 1e-6, 1e-7)) << "tensor " << i;
+    last_differs = last_differs || !torch::allclose(snapshots[2][i], mean, 1e-5, 1e-6);
+  }
+  EXPECT_TRUE(last_differs) << "the mean should not be the last weights";
+
+  // The averaged final.pt loads as a policy checkpoint.
+  plugin::Params q = smallPolicy();
+  q.set("checkpoint", s.final_checkpoint.string());
+  EXPECT_NO_THROW(IgmlPolicy(q, Variant::P));
+}
+
+TEST(IgmlTraining, AveragingThatWouldTakeNoSnapshotIsAnErrorNamingTheKeys) {
+  IgmlPolicy policy(smallPolicy(), Variant::P);
+  try {
+    policy.train(request(policy, tinyDataset() / "late", 4));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("training.average_from = 4 must be below training.steps = 4"));
+  }
+}
+
+}  // namespace
+}  // namespace fewgrasp::igml
