@@ -392,6 +392,9 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   std::snprintf(msg, sizeof msg, "%zu/%zu steps; validation success %.1f%% on %zu held-out tasks", step, total_steps,
                 100.0 * last_val, val_tasks.size());
   s.message = msg;
+  if (step >= total_steps && average.count() > 0)
+    s.message += "; final.pt is the mean of " + std::to_string(average.count()) + " snapshots from step " +
+                 std::to_string(averaging.from);
   reset();
   return s;
 }
