@@ -231,6 +231,7 @@ TEST(LossCurve, DrawsAZeroSuccessRateOnItsOwnAxis) {
     }
   EXPECT_GT(near_bottom, 20);
 }
+
 TEST(WeightAverage, TakesEveryKthStepFromTheFirstAndNothingWhenOff) {
   WeightAverageOptions o;
   EXPECT_FALSE(o.takes(0)) << "from = -1 is off";

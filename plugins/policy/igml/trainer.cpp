@@ -228,16 +228,13 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     spdlog::info("resuming from {} at step {}", last_path.string(), step);
   }
   for (auto& t : params) t.requires_grad_(true);
-  auto syncFromParams = [&] {
-    for (std::size_t i = 0; i < theta_.size(); ++i) theta_[i] = params[i];
-    for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = params[theta_.size() + k];
-  };
-  syncFromParams();
-  // Points θ and the rates at other weights of the same layout (the running mean).
+  // Points θ and the rates at weights laid out as `params` (params itself, or the running mean).
   auto useWeights = [&](const std::vector<torch::Tensor>& w) {
     for (std::size_t i = 0; i < theta_.size(); ++i) theta_[i] = w[i];
     for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = w[theta_.size() + k];
   };
+  auto syncFromParams = [&] { useWeights(params); };
+  syncFromParams();
 
   // last.pt (with_optimiser) holds the current weights, the optimiser and the running mean;
   // final.pt holds `weights` alone: the mean when averaging, else the current weights.
