@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/csv.h"
 #include "yaml_read.h"
 
 namespace fs = std::filesystem;
@@ -106,7 +107,7 @@ std::string goodGraspsCsv(const ExampleData& e) {
   std::ostringstream o;
   for (const auto& ob : e.objects)
     for (const auto& g : ob.good_grasps)
-      o << ob.object_id << ',' << g.part << ',' << num(g.grasp.x, 2) << ',' << num(g.grasp.y, 2) << ','
+      o << csvField(ob.object_id) << ',' << csvField(g.part) << ',' << num(g.grasp.x, 2) << ',' << num(g.grasp.y, 2) << ','
         << num(writtenAngle(g.grasp.angle_deg), 2) << ',' << num(g.grasp.width_px, 2) << '\n';
   const std::string rows = o.str();
   return rows.empty() ? rows : std::string(kGoodGraspsHeader) + "\n" + rows;
@@ -134,18 +135,12 @@ std::vector<CheckProblem> readGoodGrasps(const fs::path& file, ExampleData& out,
       continue;
     }
     if (line.empty()) continue;
-    std::vector<std::string_view> f;
-    for (std::size_t a = 0;;) {
-      const std::size_t b = line.find(',', a);
-      f.push_back(line.substr(a, b == std::string_view::npos ? std::string_view::npos : b - a));
-      if (b == std::string_view::npos) break;
-      a = b + 1;
-    }
+    const std::vector<std::string> f = splitCsvLine(line);
     if (f.size() != 6) {
       problem(line_no, std::to_string(f.size()) + " fields; expected 6 (" + kGoodGraspsHeader + ")");
       continue;
     }
-    const auto it = by_id.find(std::string(f[0]));
+    const auto it = by_id.find(f[0]);
     if (it == by_id.end()) {
       problem(line_no, "object '" + std::string(f[0]) + "' is not in the example's label file");
       continue;
@@ -158,7 +153,7 @@ std::vector<CheckProblem> readGoodGrasps(const fs::path& file, ExampleData& out,
     double v[4];
     bool ok = true;
     for (int k = 0; k < 4 && ok; ++k) {
-      const std::string_view s = f[std::size_t(k + 2)];
+      const std::string& s = f[std::size_t(k + 2)];
       const auto r = std::from_chars(s.data(), s.data() + s.size(), v[k]);
       if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v[k])) {
         problem(line_no, std::string(kColumns[k + 2]) + ": value '" + std::string(s) + "' is not a number");

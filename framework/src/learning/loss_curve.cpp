@@ -10,20 +10,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/csv.h"
 #include "fewgrasp/core/draw_text.h"
 #include "fewgrasp/core/error.h"
 
 namespace fewgrasp::learning {
 namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream s(line);
-  while (std::getline(s, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
 
 std::string formatNumber(double v) {
   char buf[32];
@@ -108,7 +100,7 @@ LossCurve LossCurve::readCsv(const std::filesystem::path& path) {
   std::istringstream in(readTextFile(path));
   std::string line;
   if (!std::getline(in, line)) throw InputError(path.string() + ": empty loss-curve file");
-  auto header = splitCsv(line);
+  auto header = splitCsvLine(line);
   if (header.size() < 2 || header[0] != "step")
     throw InputError(path.string() + ":1: expected a header 'step,<columns>', got '" + line + "'");
   LossCurve curve(std::vector<std::string>(header.begin() + 1, header.end()));
@@ -116,7 +108,7 @@ LossCurve LossCurve::readCsv(const std::filesystem::path& path) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    auto cells = splitCsv(line);
+    auto cells = splitCsvLine(line);
     if (cells.size() != header.size())
       throw InputError(path.string() + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) +
                        " fields, expected " + std::to_string(header.size()));

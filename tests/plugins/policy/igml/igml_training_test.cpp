@@ -2,6 +2,8 @@
 // interrupted run and final.pt holds the mean of the snapshots.
 #include <filesystem>
 
+#include <unistd.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -17,15 +19,23 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
+/// The tiny dataset, generated once per process into its own folder (ctest -j runs each test
+/// of this file as its own process) and removed when the process ends.
 const fs::path& tinyDataset() {
-  static const fs::path root = [] {
-    const fs::path r = fs::temp_directory_path() / "fewgrasp_igml_train_test";
-    fs::remove_all(r);
-    dataset::generate(world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml"),
-                      r / "tiny", false);
-    return r;
-  }();
-  return root;
+  struct Folder {
+    fs::path root = fs::temp_directory_path() / ("fewgrasp_igml_train_test_" + std::to_string(::getpid()));
+    Folder() {
+      fs::remove_all(root);
+      dataset::generate(world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml"),
+                        root / "tiny", false);
+    }
+    ~Folder() {
+      std::error_code ignored;
+      fs::remove_all(root, ignored);
+    }
+  };
+  static const Folder folder;
+  return folder.root;
 }
 
 plugin::Params smallPolicy() {
