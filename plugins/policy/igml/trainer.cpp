@@ -2,10 +2,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <limits>
 #include <sstream>
 
 #include <spdlog/spdlog.h>
+#include <ATen/Parallel.h>
 #include <torch/autograd.h>
 
 #include "fewgrasp/core/atomic_file.h"
@@ -65,6 +67,12 @@ struct Batch {
   torch::Tensor sx, sy, qx, qy;
 };
 
+/// The images of one meta-step, loaded and augmented, and the time that took.
+struct StepBatches {
+  std::vector<Batch> tasks;
+  double seconds = 0;
+};
+
 }  // namespace
 
 plugin::ParamSchema IgmlPolicy::trainingSchema() const {
@@ -88,6 +96,9 @@ plugin::ParamSchema IgmlPolicy::trainingSchema() const {
   s.integer("checkpoint_every", 100, "steps between resumable checkpoints (last.pt)").atLeast(1);
   s.integer("log_every", 10, "steps per loss-curve row").atLeast(1);
   s.integer("progress_seconds", 10, "seconds between progress lines").atLeast(1);
+  s.flag("prefetch", true,
+         "load and augment the next step's images on a second thread while this step trains (same result, "
+         "about half the time per step when a core is free)");
   s.path("init_checkpoint", std::string(""), "start from these weights instead of a fresh initialisation (e.g. IGML-PN from IGML-P)");
   s.flag("augment", true, "augment training images (paper §IV-A)");
   s.number("max_translation_px", 40.0, "augmentation: uniform shift in [-t, t] px").atLeast(0);
@@ -288,6 +299,10 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     std::vector<torch::Tensor> sx, sy, qx, qy;
     for (int i = 0; i < k_shot + n_query; ++i) {
       dataset::ExampleData ex = task.training[order[i]].load(ds.camera());
+      // The labels come from the targets alone (their grasps and, in the augmenter's check that
+      // a grasp stays on its object, their masks): warping the distractors' masks is wasted work.
+      for (auto& object : ex.objects)
+        if (object.branch < 0) object.mask.release();
       if (augment) {
         ex = augmenter.apply(ex, rng);
         if (swap) dataset::swapTargets(ex);
@@ -305,6 +320,29 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   };
 
   const Rng base_rng(request.seed);
+  const int tasks_per_step = p.get<int>("tasks_per_step");
+  // A step's batches depend only on the step number (a per-step random stream), so they can be
+  // made ahead of time on another thread without changing what is trained: resuming, and
+  // prefetch on or off, reproduce the same batches.
+  auto loadStep = [&, tasks_per_step](std::size_t s) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Rng rng = base_rng.fork(s);
+    StepBatches out;
+    for (int t = 0; t < tasks_per_step; ++t) {
+      const dataset::Task& task = *train_tasks[std::size_t(rng.integer(0, std::int64_t(train_tasks.size()) - 1))];
+      out.tasks.push_back(makeBatch(task, rng));
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  };
+  const bool prefetch = p.get<bool>("prefetch");
+  auto startLoading = [&](std::size_t s) {
+    if (!prefetch) return std::async(std::launch::deferred, loadStep, s);
+    return std::async(std::launch::async, [&loadStep, s] {
+      at::init_num_threads();  // a new thread takes the intra-op thread count set by --threads
+      return loadStep(s);
+    });
+  };
   const std::size_t steps_this_run =
       request.max_steps ? std::min(total_steps, step + request.max_steps) : total_steps;
   spdlog::info("meta-training {} ({} backbone, {} parameters, {} in the head) for steps {}..{} on {} tasks, validating on {}",
@@ -320,15 +358,18 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   const int log_every = p.get<int>("log_every"), validate_every = p.get<int>("validate_every");
   const int checkpoint_every = p.get<int>("checkpoint_every");
   const auto loop_start = std::chrono::steady_clock::now();
+  double wait_seconds = 0;  // time the network waited for prefetched images
+  std::future<StepBatches> next;
+  if (step < steps_this_run) next = startLoading(step);
   while (step < steps_this_run) {
-    Rng rng = base_rng.fork(step);  // per-step stream: resuming reproduces the same batches
+    const auto w0 = std::chrono::steady_clock::now();
+    const StepBatches batches = next.get();
+    wait_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    data_seconds += batches.seconds;
+    if (step + 1 < steps_this_run) next = startLoading(step + 1);
     torch::Tensor loss;
     double adaptive = 0;
-    for (int t = 0; t < p.get<int>("tasks_per_step"); ++t) {
-      const dataset::Task& task = *train_tasks[std::size_t(rng.integer(0, std::int64_t(train_tasks.size()) - 1))];
-      const auto t0 = std::chrono::steady_clock::now();
-      const Batch b = makeBatch(task, rng);
-      data_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const Batch& b : batches.tasks) {
       TaskLoss tl = taskLoss(*net_, theta_, b.sx, b.sy, b.qx, b.qy, inner_, meta_loss, second_order, rates_);
       loss = loss.defined() ? loss + tl.meta_loss : tl.meta_loss;
       adaptive += tl.adaptive_loss;
@@ -339,7 +380,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     adam.step(params, grads);
     ++step;
     if (averaging.takes(step)) average.add(params);
-    const double tasks = p.get<int>("tasks_per_step");
+    const double tasks = tasks_per_step;
     meta_sum += loss.item<double>() / tasks;
     adapt_sum += adaptive / tasks;
     ++window;
@@ -369,11 +410,16 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     progress.update(step - first_step, extra);
   }
   progress.finish();
+  // Without prefetch the wait is the loading itself; with it, the part of the loading that the
+  // network did not hide.
   const double compute_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count() - data_seconds;
-  if (step > first_step)
-    spdlog::info("per step: {:.0f} ms loading and augmenting, {:.0f} ms network and validation",
-                 1000.0 * data_seconds / double(step - first_step), 1000.0 * compute_seconds / double(step - first_step));
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count() - wait_seconds;
+  if (step > first_step) {
+    const double n = double(step - first_step);
+    spdlog::info("per step: {:.0f} ms loading and augmenting ({}), {:.0f} ms waiting for images, {:.0f} ms network and validation",
+                 1000.0 * data_seconds / n, prefetch ? "on a second thread" : "in line", 1000.0 * wait_seconds / n,
+                 1000.0 * compute_seconds / n);
+  }
   TrainingSummary s;
   s.steps = step;
   if (step >= total_steps) {

@@ -1,5 +1,6 @@
 // IGML meta-training end to end on the tiny generated dataset: weight averaging survives an
-// interrupted run and final.pt holds the mean of the snapshots.
+// interrupted run and final.pt holds the mean of the snapshots; loading the images on a second
+// thread trains the same weights as loading them in line.
 #include <filesystem>
 
 #include <unistd.h>
@@ -113,6 +114,21 @@ TEST(IgmlTraining, FinalCheckpointIsTheMeanOfTheSnapshotsAlsoAcrossAResume) {
   plugin::Params q = smallPolicy();
   q.set("checkpoint", s.final_checkpoint.string());
   EXPECT_NO_THROW(IgmlPolicy(q, Variant::P));
+}
+
+TEST(IgmlTraining, PrefetchingTheNextStepsImagesTrainsTheSameWeights) {
+  std::vector<torch::Tensor> runs[2];
+  for (const bool prefetch : {false, true}) {
+    IgmlPolicy policy(smallPolicy(), Variant::P);
+    TrainingRequest r = request(policy, tinyDataset() / (prefetch ? "prefetch_on" : "prefetch_off"), -1);
+    r.params.set("prefetch", prefetch);
+    r.params.set("augment", true);  // every random draw of the batches is made on the loading thread
+    ASSERT_EQ(policy.train(r).steps, 4u);
+    runs[prefetch] = weightsOf(r.output_dir / "final.pt");
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  ASSERT_FALSE(runs[0].empty());
+  for (std::size_t i = 0; i < runs[0].size(); ++i) EXPECT_TRUE(torch::equal(runs[0][i], runs[1][i])) << "tensor " << i;
 }
 
 TEST(IgmlTraining, AveragingThatWouldTakeNoSnapshotIsAnErrorNamingTheKeys) {
