@@ -2,7 +2,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <future>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <utility>
 #include <limits>
 #include <sstream>
 
@@ -71,6 +76,85 @@ struct Batch {
 struct StepBatches {
   std::vector<Batch> tasks;
   double seconds = 0;
+};
+
+/// Loads one step's batches ahead on a single worker thread kept for the whole run, or in line
+/// when not threaded. One thread throughout because a new thread per step (std::async) grew
+/// the process by about 2 MB a step (23 GB after 11 700 steps).
+class StepPrefetcher {
+ public:
+  using Load = std::function<StepBatches(std::size_t)>;
+  StepPrefetcher(Load load, bool threaded) : load_(std::move(load)) {
+    if (threaded) worker_ = std::thread([this] { run(); });
+  }
+  StepPrefetcher(const StepPrefetcher&) = delete;
+  StepPrefetcher& operator=(const StepPrefetcher&) = delete;
+  ~StepPrefetcher() {
+    if (!worker_.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    worker_.join();
+  }
+
+  /// Starts loading `step` (in line: remembers it for take()).
+  void request(std::size_t step) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      pending_ = step;
+    }
+    changed_.notify_all();
+  }
+
+  /// The batches of the step last requested; rethrows what loading threw.
+  StepBatches take() {
+    if (!worker_.joinable()) {
+      const std::size_t step = *pending_;
+      pending_.reset();
+      return load_(step);
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return ready_.has_value() || error_; });
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    StepBatches out = std::move(*ready_);
+    ready_.reset();
+    return out;
+  }
+
+ private:
+  void run() {
+    at::init_num_threads();  // this thread takes the intra-op thread count set by --threads
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (true) {
+      changed_.wait(lock, [this] { return stop_ || pending_.has_value(); });
+      if (stop_) return;
+      const std::size_t step = *pending_;
+      pending_.reset();
+      lock.unlock();
+      std::optional<StepBatches> out;
+      std::exception_ptr error;
+      try {
+        out = load_(step);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      ready_ = std::move(out);
+      error_ = error;
+      changed_.notify_all();
+    }
+  }
+
+  Load load_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::optional<std::size_t> pending_;
+  std::optional<StepBatches> ready_;
+  std::exception_ptr error_;
+  bool stop_ = false;
+  std::thread worker_;  // last: started once the members it uses exist
 };
 
 }  // namespace
@@ -336,13 +420,6 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     return out;
   };
   const bool prefetch = p.get<bool>("prefetch");
-  auto startLoading = [&](std::size_t s) {
-    if (!prefetch) return std::async(std::launch::deferred, loadStep, s);
-    return std::async(std::launch::async, [&loadStep, s] {
-      at::init_num_threads();  // a new thread takes the intra-op thread count set by --threads
-      return loadStep(s);
-    });
-  };
   const std::size_t steps_this_run =
       request.max_steps ? std::min(total_steps, step + request.max_steps) : total_steps;
   spdlog::info("meta-training {} ({} backbone, {} parameters, {} in the head) for steps {}..{} on {} tasks, validating on {}",
@@ -359,14 +436,14 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   const int checkpoint_every = p.get<int>("checkpoint_every");
   const auto loop_start = std::chrono::steady_clock::now();
   double wait_seconds = 0;  // time the network waited for prefetched images
-  std::future<StepBatches> next;
-  if (step < steps_this_run) next = startLoading(step);
+  StepPrefetcher loader(loadStep, prefetch);
+  if (step < steps_this_run) loader.request(step);
   while (step < steps_this_run) {
     const auto w0 = std::chrono::steady_clock::now();
-    const StepBatches batches = next.get();
+    const StepBatches batches = loader.take();
     wait_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     data_seconds += batches.seconds;
-    if (step + 1 < steps_this_run) next = startLoading(step + 1);
+    if (step + 1 < steps_this_run) loader.request(step + 1);
     torch::Tensor loss;
     double adaptive = 0;
     for (const Batch& b : batches.tasks) {
