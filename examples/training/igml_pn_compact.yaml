@@ -1,5 +1,5 @@
 # Meta-training of the compact IGML-PN (learns from positives and negatives during fast adaptation).
-# fewgrasp train examples/training/igml_pn_compact.yaml --threads 1     # 42 000 steps: 1 h 36 min on one core beside IGML-P (2026-12-16)
+# fewgrasp train examples/training/igml_pn_compact.yaml --threads 1     # 42 000 steps: 1 h 36 min on one core beside IGML-P (2026-12-16); alone with the trainer's prefetch thread about 43 min (61 ms a step, 2026-12-17)
 # Paths are relative to this file. The dataset comes from
 # fewgrasp dataset generate examples/datasets/default.yaml --out build-igml/datasets/default
 seed: 1

@@ -2,7 +2,7 @@
 # more with five support images per task (as at 5-shot test) and the weights of every 100th
 # step averaged into final.pt (stochastic weight averaging; docs/igml.md).
 #   fewgrasp train examples/training/igml_pn_compact.yaml --threads 1         # stage 1
-#   fewgrasp train examples/training/igml_pn_compact_5shot.yaml --threads 1   # stage 2: about 39 min beside another run (2026-12-17)
+#   fewgrasp train examples/training/igml_pn_compact_5shot.yaml --threads 1   # stage 2: about 39 min beside another run (2026-12-17); alone about 18 min (108 ms a step)
 # Paths are relative to this file.
 seed: 1
 output: ../../build-igml/train/igml_pn_compact_5shot

@@ -10,14 +10,8 @@
 // GR-ConvNet training 29 s -> 8.5 s per batch of 8 (minor page faults 4.9 M -> 0.49 M for three
 // steps); 60 IGML compact meta-steps unchanged at ~10 s (glibc with a 256 MiB MALLOC_TOP_PAD_,
 // the previous remedy, was as fast there, but could not help blocks above the mmap threshold).
-//
-// One arena (narenas:1) instead of one per thread: IGML's trainer loads the next step's images
-// on a second thread, which allocates the batch tensors that the training thread then frees.
-// With an arena per thread those pages were faulted in again on every step: 168 947 minor page
-// faults in 5 s of 5-shot meta-training against 297 with one arena, and loading slowed from
-// 98 ms per step in line to 274 ms on the second thread (152 ms with one arena; 2026-12-17).
 // MALLOC_CONF in the environment still overrides these settings.
 extern "C" {
 // NOLINTNEXTLINE(cppcoreguidelines-avoid-non-const-global-variables): jemalloc reads this symbol.
-const char* malloc_conf = "dirty_decay_ms:-1,muzzy_decay_ms:-1,narenas:1";
+const char* malloc_conf = "dirty_decay_ms:-1,muzzy_decay_ms:-1";
 }

@@ -79,8 +79,9 @@ struct StepBatches {
 };
 
 /// Loads one step's batches ahead on a single worker thread kept for the whole run, or in line
-/// when not threaded. One thread throughout because a new thread per step (std::async) grew
-/// the process by about 2 MB a step (23 GB after 11 700 steps).
+/// when not threaded. One thread throughout: with a new thread per step (std::async) the
+/// process grew by about 2 MB a step (23 GB at step 11 700) and the loading thread page-faulted
+/// its batches afresh each step (168 947 minor faults in 5 s; none with one thread).
 class StepPrefetcher {
  public:
   using Load = std::function<StepBatches(std::size_t)>;
