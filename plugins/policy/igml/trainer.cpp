@@ -1,18 +1,18 @@
 // Meta-training of IGML (paper §III-B, eqs. 2-3) on a fewgrasp dataset's train split.
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <condition_variable>
+#include <cstdio>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <thread>
 #include <utility>
-#include <limits>
-#include <sstream>
 
-#include <spdlog/spdlog.h>
 #include <ATen/Parallel.h>
+#include <spdlog/spdlog.h>
 #include <torch/autograd.h>
 
 #include "fewgrasp/core/atomic_file.h"
@@ -82,6 +82,7 @@ struct StepBatches {
 /// when not threaded. One thread throughout: with a new thread per step (std::async) the
 /// process grew by about 2 MB a step (23 GB at step 11 700) and the loading thread page-faulted
 /// its batches afresh each step (168 947 minor faults in 5 s; none with one thread).
+/// One step is in flight at a time: request(s), then take() before the next request.
 class StepPrefetcher {
  public:
   using Load = std::function<StepBatches(std::size_t)>;
