@@ -431,7 +431,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
                     std::chrono::milliseconds(1000 * p.get<std::int64_t>("progress_seconds")));
   const std::size_t first_step = step;
   double meta_sum = 0, adapt_sum = 0;
-  double data_seconds = 0;  // loading + augmenting; the rest of the loop is the network and validation
+  double data_seconds = 0;  // loading + augmenting, on the worker thread when prefetching
   int window = 0;
   double last_val = std::numeric_limits<double>::quiet_NaN(), last_meta = 0, last_adapt = 0;
   const int log_every = p.get<int>("log_every"), validate_every = p.get<int>("validate_every");
