@@ -55,6 +55,15 @@ TEST_F(CompareEndToEnd, WritesTablesCsvAndOneFigurePerTask) {
   EXPECT_NE(md.find("Best grasp on any object"), std::string::npos);
   const std::string csv = readTextFile(r.results_csv);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);  // header + 8 rows
+  EXPECT_NE(csv.find(",o1_on,o2_on\n"), std::string::npos) << csv;
+  // Every branch says what it grasped; a right grasp is on its own target.
+  for (const auto& e : r.examples) {
+    ASSERT_EQ(e.landings.size(), 2u);
+    for (std::size_t b = 0; b < e.judgement.branches.size(); ++b)
+      if (e.judgement.branches[b].correct()) {
+        EXPECT_EQ(e.landings[b], GraspLanding::OwnTarget) << e.example_id;
+      }
+  }
   int table_trials = 0;
   for (const auto& row : r.table.rows())
     for (const auto& col : r.table.columns()) table_trials += r.table.get(row.first, row.second, col).trials;

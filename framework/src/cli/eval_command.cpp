@@ -129,7 +129,7 @@ void runEval(const EvalOptions& o) {
   evaluation::SuccessTable table;
   std::ostringstream examples;
   examples << "method,shots,split,task,column,example,success,o1_status,o2_status,o1_position_cells,o2_position_cells,"
-              "o1_angle_deg,o2_angle_deg\n";
+              "o1_angle_deg,o2_angle_deg,o1_on,o2_on\n";
   Progress progress("evaluation", policies.size() * shots.size() * tasks.size());
   std::size_t done = 0;
   for (const PolicyChoice& pc : policies) {
@@ -147,6 +147,8 @@ void runEval(const EvalOptions& o) {
           for (std::size_t i = 0; i < 2; ++i) examples << "," << (i < b.size() ? evaluation::toString(b[i].status) : "");
           for (std::size_t i = 0; i < 2; ++i) examples << "," << (i < b.size() ? b[i].position_error_cells : 0.0);
           for (std::size_t i = 0; i < 2; ++i) examples << "," << (i < b.size() ? b[i].angle_error_deg : 0.0);
+          for (std::size_t i = 0; i < 2; ++i)
+            examples << "," << (i < e.landings.size() ? csvField(evaluation::toString(e.landings[i])) : std::string());
           examples << "\n";
         }
         progress.update(++done, pc.name + " " + shot_label + " " + t->split + "/" + t->id);

@@ -113,7 +113,7 @@ std::string resultsCsv(const std::vector<ComparedExample>& examples) {
   for (int b = 0; b < 2; ++b)
     s << ",o" << b + 1 << "_status,o" << b + 1 << "_position_cells,o" << b + 1 << "_angle_deg,o" << b + 1
       << "_width_cells,o" << b + 1 << "_x,o" << b + 1 << "_y,o" << b + 1 << "_angle,o" << b + 1 << "_width";
-  s << "\n";
+  s << ",o1_on,o2_on\n";
   for (const ComparedExample& e : examples) {
     s << csvField(e.method) << "," << csvField(e.shots) << "," << e.split << "," << e.task_id << ","
       << csvField(e.example_id) << "," << dataset::toString(e.clutter) << "," << (e.judgement.success() ? 1 : 0)
@@ -133,6 +133,8 @@ std::string resultsCsv(const std::vector<ComparedExample>& examples) {
         s << ",,,,";
       }
     }
+    for (std::size_t b = 0; b < 2; ++b)
+      s << "," << (b < e.landings.size() ? csvField(toString(e.landings[b])) : std::string());
     s << "\n";
   }
   return s.str();
@@ -254,6 +256,7 @@ ComparisonResult runComparison(const CompareConfig& config, const plugin::Regist
           ce.predictions = predictions;
           const double cell = double(q.image.width()) / kMetricGridCells;
           ce.judgement = judgeExample(judged_p, judged_t, cell);
+          for (int b = 0; b < branches; ++b) ce.landings.push_back(landingOf(predictions[b], b, q, cell));
           // The single best grasp, whichever branch, against every object's labelled grasps.
           const DecodedGrasp* best = nullptr;
           for (const DecodedGrasp& g : grasps)

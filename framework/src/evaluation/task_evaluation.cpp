@@ -43,7 +43,10 @@ TaskResult evaluateTask(Policy& policy, const dataset::Task& task, int shots, co
       }
       er.predictions.push_back(pred);
     }
-    er.judgement = judgeExample(er.predictions, er.truths, double(data.image.width()) / kMetricGridCells, tolerance);
+    const double cell_px = double(data.image.width()) / kMetricGridCells;
+    er.judgement = judgeExample(er.predictions, er.truths, cell_px, tolerance);
+    // A centre within one cell of an object's mask is on that object.
+    for (int b = 0; b < branches; ++b) er.landings.push_back(landingOf(er.predictions[b], b, data, cell_px));
     result.examples.push_back(std::move(er));
   }
   return result;

@@ -18,6 +18,7 @@
 
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/evaluation/compare_config.h"
+#include "fewgrasp/evaluation/landing.h"
 #include "fewgrasp/evaluation/metric.h"
 #include "fewgrasp/evaluation/table.h"
 
@@ -30,6 +31,7 @@ struct ComparedExample {
   std::vector<std::optional<PlanarGrasp>> predictions;
   std::vector<std::vector<PlanarGrasp>> truths;
   ExampleJudgement judgement;
+  std::vector<GraspLanding> landings;  ///< per branch (as predictions): what each prediction grasped
   bool any_object_correct = false;  ///< best grasp right for some object
   double predict_ms = 0;
 };
@@ -62,7 +64,7 @@ struct ComparisonResult {
 /// The Table II-like summary: per method row, instance success on non-cluttered scenes
 /// (both test sets), on all scenes, the any-object success and the mean prediction time.
 std::string summaryMarkdown(const std::vector<ComparedExample>& examples);
-/// One line per judged example with both branches' status and errors.
+/// One line per judged example with both branches' status, errors, predictions and landings.
 std::string resultsCsv(const std::vector<ComparedExample>& examples);
 
 /// The single-object table: per method, overall and per family.

@@ -6,6 +6,7 @@
 
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/decoder/decoder.h"
+#include "fewgrasp/evaluation/landing.h"
 #include "fewgrasp/evaluation/metric.h"
 #include "fewgrasp/policy/policy.h"
 
@@ -21,6 +22,7 @@ struct ExampleResult {
   std::vector<std::optional<PlanarGrasp>> predictions;  ///< per branch
   std::vector<std::vector<PlanarGrasp>> truths;         ///< per branch
   ExampleJudgement judgement;
+  std::vector<GraspLanding> landings;                   ///< per branch: what each prediction grasped
 };
 
 /// One task: adapt on its first `shots` support examples, then judge every query example.
