@@ -162,6 +162,43 @@ TEST(Augmenter, SameRngStateSameResult) {
   EXPECT_EQ(cv::norm(e.image.rgb, x.image.rgb, cv::NORM_L1) > 0, true) << "the augmented image differs";
 }
 
+// The IGML trainer releases the distractors' masks before augmenting (nothing it labels reads
+// them); that is only safe while the augmentation's image and target labels do not depend on them.
+TEST(Augmenter, DistractorMasksDoNotChangeTheImageOrTheTargets) {
+  const Dataset d = Dataset::open(dataset_test::smallDataset());
+  AugmentationOptions o;
+  o.max_zoom = 0.1;
+  const Augmenter aug(o);
+  int compared = 0, with_distractors = 0;
+  for (const auto& t : d.tasks("train"))
+    for (std::size_t i = 0; i < 3 && i < t.training.size(); ++i) {
+      const ExampleData full = t.training[i].load(d.camera());
+      ExampleData released = full;
+      for (auto& object : released.objects)
+        if (object.branch < 0) object.mask.release();
+      with_distractors += !released.distractorIds().empty();
+      for (std::uint64_t seed = 0; seed < 10; ++seed, ++compared) {
+        Rng ra(seed), rb(seed);
+        const ExampleData a = aug.apply(full, ra), b = aug.apply(released, rb);
+        EXPECT_EQ(cv::norm(a.image.rgb, b.image.rgb, cv::NORM_INF), 0.0) << t.id << " seed " << seed;
+        EXPECT_EQ(cv::norm(a.image.depth, b.image.depth, cv::NORM_INF), 0.0) << t.id << " seed " << seed;
+        for (int br = 0; br < 2; ++br) {
+          const auto& ga = a.target(br)->target_grasps.front().grasp;
+          const auto& gb = b.target(br)->target_grasps.front().grasp;
+          EXPECT_EQ(ga.x, gb.x);
+          EXPECT_EQ(ga.y, gb.y);
+          EXPECT_EQ(ga.angle_deg, gb.angle_deg);
+          EXPECT_EQ(ga.width_px, gb.width_px);
+          EXPECT_EQ(cv::norm(a.target(br)->mask, b.target(br)->mask, cv::NORM_INF), 0.0);
+        }
+        // The next draw from each stream is the same too: neither apply() drew more.
+        EXPECT_EQ(ra.integer(0, 1 << 30), rb.integer(0, 1 << 30));
+      }
+    }
+  EXPECT_GT(compared, 0);
+  EXPECT_GT(with_distractors, 0) << "no example had a distractor to release";
+}
+
 TEST(AugmentationOptions, ValidationNamesOptionValueAndRange) {
   AugmentationOptions o;
   o.swap_probability = 1.5;
