@@ -1,8 +1,10 @@
-# Second stage of the shipped IGML-P: igml_p_compact.yaml's final.pt meta-trained 10 000 steps
-# more with five support images per task (as at 5-shot test) and the weights of every 100th
-# step averaged into final.pt (stochastic weight averaging; docs/igml.md).
+# Second stage of the shipped IGML-P: igml_p_compact.yaml's final.pt meta-trained 30 000 steps
+# more with five support images per task (as at 5-shot test), and the weights of every 100th
+# step from step 10 000 on averaged into final.pt (stochastic weight averaging; docs/igml.md).
 #   fewgrasp train examples/training/igml_p_compact.yaml --threads 1         # stage 1
-#   fewgrasp train examples/training/igml_p_compact_5shot.yaml --threads 1   # stage 2: about 39 min beside another run (2026-12-17); alone about 18 min (108 ms a step)
+#   fewgrasp train examples/training/igml_p_compact_5shot.yaml --threads 1   # stage 2: 58 min 33 s alone (2026-12-17, 117 ms a step)
+# The shipped igml_p.pt's stage 1 is the one of models/README.md (40 000 of its steps on the
+# labels before the symmetric-label fix); a fresh stage 1 at this commit differs.
 # Paths are relative to this file.
 seed: 1
 output: ../../build-igml/train/igml_p_compact_5shot
@@ -24,8 +26,8 @@ policy:
 training:
   dataset: ../../build-igml/datasets/default
   init_checkpoint: ../../build-igml/train/igml_p_compact/final.pt
-  steps: 10000
-  average_from: 0          # every 100th step's weights go into final.pt's mean
+  steps: 30000
+  average_from: 10000      # every 100th step's weights from here on go into final.pt's mean (201 snapshots)
   average_every: 100
   support_shots: 5         # stage 1 adapts on one image; the policy is used 5-shot
   query_per_task: 4
