@@ -2,7 +2,7 @@
 # adaptation step, one meta-training step. Run: build/bin/bench_igml (Release).
 set(_igml ${PROJECT_SOURCE_DIR}/plugins/policy/igml)
 add_executable(bench_igml igml_bench.cpp ${_igml}/network.cpp ${_igml}/labels.cpp ${_igml}/loss.cpp ${_igml}/maml.cpp
-               ${_igml}/dihedral_average.cpp
+               ${_igml}/dihedral_average.cpp ${_igml}/appearance_match.cpp
                # The allocator the fewgrasp program runs with (why: that file): without it a
                # fresh input costs a forward pass several times more here, the program's does not.
                ${PROJECT_SOURCE_DIR}/framework/src/cli/malloc_conf.cpp)

@@ -8,6 +8,7 @@
 #include <torch/utils.h>
 
 #include "fewgrasp/learning/seed.h"
+#include "appearance_match.h"
 #include "dihedral_average.h"
 #include "labels.h"
 #include "maml.h"
@@ -82,6 +83,47 @@ void Adapt(benchmark::State& state, const std::string& backbone) {
   for (auto _ : state) benchmark::DoNotOptimize(adapt(net, w, x, y, inner, false).weights.back().sum().item<float>());
 }
 
+// What appearance matching (appearance_gamma > 0, the default) adds to adaptation: the backbone
+// features of the support's eight turned and mirrored views and their target cells.
+void AppearanceExemplars(benchmark::State& state, const std::string& backbone) {
+  learning::setTorchThreads(threads());
+  const int shots = int(state.range(0));
+  torch::manual_seed(0);
+  Network net(config(backbone));
+  const auto w = net.initialWeights();
+  const PrimitiveLayout l = LabelGeometry{}.layout;
+  const PrimitiveChannels layout{net.config().branches, l.orientations, l.widths};
+  const torch::Tensor x = torch::rand({shots, 4, 448, 448});
+  const torch::Tensor y = supportLabels(shots);
+  torch::NoGradGuard g;
+  for (auto _ : state) {
+    const auto [vx, vy] = dihedralViews(x, y, layout);
+    benchmark::DoNotOptimize(targetExemplars(net.features(vx, w), vy, layout).back().sum().item<float>());
+  }
+}
+
+// The eight-view prediction with each view's maps weighted by appearance matching against the
+// exemplars of five support images (the policy's default).
+void PredictDihedralAppearance(benchmark::State& state, const std::string& backbone) {
+  learning::setTorchThreads(threads());
+  torch::manual_seed(0);
+  Network net(config(backbone));
+  const auto w = net.initialWeights();
+  const PrimitiveLayout l = LabelGeometry{}.layout;
+  const PrimitiveChannels layout{net.config().branches, l.orientations, l.widths};
+  torch::NoGradGuard g;
+  const auto [vx, vy] = dihedralViews(torch::rand({5, 4, 448, 448}), supportLabels(5), layout);
+  const auto exemplars = targetExemplars(net.features(vx, w), vy, layout);
+  const torch::Tensor x = torch::rand({1, 4, 448, 448});
+  const auto once = [&](const torch::Tensor& in) {
+    const torch::Tensor f = net.features(in, w);
+    const torch::Tensor p = torch::sigmoid(net.head(f, w));
+    const torch::Tensor weights = appearanceWeights(f, exemplars, 32.0);
+    return (p.view({p.size(0), layout.branches, -1, p.size(2), p.size(3)}) * weights.unsqueeze(2)).view(p.sizes());
+  };
+  for (auto _ : state) benchmark::DoNotOptimize(dihedralAverage(x, layout, once, true).sum().item<float>());
+}
+
 void MetaStep(benchmark::State& state, const std::string& backbone, bool second_order) {
   learning::setTorchThreads(threads());
   torch::manual_seed(0);
@@ -103,6 +145,8 @@ void MetaStep(benchmark::State& state, const std::string& backbone, bool second_
 BENCHMARK_CAPTURE(Predict, compact, std::string("compact"))->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(PredictDihedral, compact, std::string("compact"))->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(Adapt, compact, std::string("compact"))->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(AppearanceExemplars, compact, std::string("compact"))->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(PredictDihedralAppearance, compact, std::string("compact"))->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(MetaStep, compact_second_order, std::string("compact"), true)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(MetaStep, compact_first_order, std::string("compact"), false)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(Predict, resnet50_40, std::string("resnet50_40"))->Unit(benchmark::kMillisecond)->Iterations(3);

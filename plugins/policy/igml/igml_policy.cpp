@@ -34,6 +34,14 @@ plugin::ParamSchema IgmlPolicy::schema(Variant variant) {
          "dihedral: adapt on each support image also turned and mirrored, with its labels (8x the support "
          "batch); none: the support set as given, as the paper")
       .oneOf({"none", "dihedral"});
+  // Why on by default (not in the paper): nearly every wrong grasp was on the wrong object; with
+  // gamma 32 the shipped IGML-P gains 12 examples of 180 on the held-out examples of the
+  // training tasks (docs/RESULTS.md, "Appearance matching").
+  s.number("appearance_gamma", 32.0,
+           "weight each branch's confidence by ((1 + c) / (1 + c_top))^gamma, c the best cosine between a cell's "
+           "backbone features and those of the support's target cells (all eight turned and mirrored views), c_top the "
+           "best c in the image; 0: off, as the paper")
+      .range(0, 1000);
   s.integer("threads", 1, "torch threads").range(1, 64);
   s.integer("init_seed", 0, "seed of the initial weights when no checkpoint is given").atLeast(0);
   return s;
@@ -55,6 +63,7 @@ IgmlPolicy::IgmlPolicy(const plugin::Params& p, Variant variant) : variant_(vari
   inner_.loss = {p.get<double>("adaptive_kappa"), p.get<double>("adaptive_alpha"), p.get<double>("adaptive_nu")};
   dihedral_ = p.get<std::string>("test_time_augmentation") == "dihedral";
   dihedral_support_ = p.get<std::string>("support_augmentation") == "dihedral";
+  appearance_gamma_ = p.get<double>("appearance_gamma");
   learning::setTorchThreads(p.get<int>("threads"));
   learning::seedTorch(std::uint64_t(p.get<std::int64_t>("init_seed")));
   theta_ = net_->initialWeights();
@@ -109,15 +118,33 @@ PrimitiveChannels IgmlPolicy::primitiveChannels() const {
 }
 
 void IgmlPolicy::adapt(const SupportSet& support) {
-  auto [x, y] = supportTensors(support);
-  if (dihedral_support_)
-    std::tie(x, y) = dihedralViews(x, y, primitiveChannels());
-  phi_ = igml::adapt(*net_, theta_, x, y, inner_, /*create_graph=*/false, rates_).weights;
+  const auto [x, y] = supportTensors(support);
+  torch::Tensor views_x, views_y;  // the eight turned and mirrored views, where needed
+  if (dihedral_support_ || appearance_gamma_ > 0) std::tie(views_x, views_y) = dihedralViews(x, y, primitiveChannels());
+  phi_ = igml::adapt(*net_, theta_, dihedral_support_ ? views_x : x, dihedral_support_ ? views_y : y, inner_,
+                     /*create_graph=*/false, rates_)
+             .weights;
   adapted_ = true;
+  exemplars_.clear();
+  if (appearance_gamma_ > 0) {
+    // Every view, so that a turned or mirrored query object still finds its match.
+    exemplars_ = targetExemplars(features(views_x), views_y, primitiveChannels());
+  }
+}
+
+torch::Tensor IgmlPolicy::features(const torch::Tensor& x) const {
+  torch::NoGradGuard guard;
+  const auto& w = adapted_ ? phi_ : theta_;
+  if (net_->config().norm != Norm::Batch) return net_->features(x, w);
+  // With batch statistics each image alone, as predict() passes the views one at a time.
+  std::vector<torch::Tensor> one_by_one;
+  for (std::int64_t i = 0; i < x.size(0); ++i) one_by_one.push_back(net_->features(x.narrow(0, i, 1), w));
+  return torch::cat(one_by_one);
 }
 
 void IgmlPolicy::reset() {
   phi_.clear();
+  exemplars_.clear();
   adapted_ = false;
 }
 
@@ -128,7 +155,16 @@ torch::Tensor IgmlPolicy::logits(const torch::Tensor& x) const {
 
 GraspMaps IgmlPolicy::predict(const RgbdImage& image) {
   const torch::Tensor x = learning::imageToTensor(image, input_).unsqueeze(0);
-  const auto probabilities = [&](const torch::Tensor& in) { return torch::sigmoid(logits(in)); };
+  const auto probabilities = [&](const torch::Tensor& in) {
+    if (exemplars_.empty()) return torch::sigmoid(logits(in));
+    torch::NoGradGuard guard;
+    const torch::Tensor f = features(in);
+    const torch::Tensor prob = torch::sigmoid(net_->head(f, phi_));
+    const auto& l = labels_.layout;
+    const torch::Tensor weights = appearanceWeights(f, exemplars_, appearance_gamma_);  // [V, branches, h, w]
+    return (prob.view({prob.size(0), weights.size(1), l.channels(), prob.size(2), prob.size(3)}) * weights.unsqueeze(2))
+        .view(prob.sizes());
+  };
   const torch::Tensor p =
       (dihedral_ ? dihedralAverage(x, primitiveChannels(), probabilities, /*one_batch=*/net_->config().norm != Norm::Batch)
                  : probabilities(x))[0];

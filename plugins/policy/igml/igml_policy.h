@@ -10,6 +10,7 @@
 #include "fewgrasp/plugin/params.h"
 #include "fewgrasp/policy/policy.h"
 #include "fewgrasp/policy/trainable.h"
+#include "appearance_match.h"
 #include "dihedral_average.h"
 #include "labels.h"
 #include "maml.h"
@@ -51,6 +52,9 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   void loadWeights(const std::filesystem::path& file);
   /// Logits for a batch under the current weights (φ if adapted, else θ), no autograd.
   torch::Tensor logits(const torch::Tensor& x) const;
+  /// Backbone features of a batch under the current weights, no autograd (image by image
+  /// when the network uses batch statistics).
+  torch::Tensor features(const torch::Tensor& x) const;
 
  private:
   /// The channel layout of this network's maps, for the dihedral views.
@@ -65,6 +69,8 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   bool dihedral_ = false;  ///< test_time_augmentation: dihedral
   bool dihedral_support_ = false;  ///< support_augmentation: dihedral
   bool adapted_ = false;
+  double appearance_gamma_ = 0;         ///< appearance_gamma; 0 = off
+  std::vector<torch::Tensor> exemplars_;  ///< per branch [K, C], set by adapt() when appearance_gamma > 0
 };
 
 /// Registered as igml_p.

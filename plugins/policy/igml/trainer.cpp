@@ -485,7 +485,11 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       curve.writePng(png_path, meta["variant"] + " meta-training");
     }
     char extra[160];
-    std::snprintf(extra, sizeof extra, "meta %.4f adaptive %.4f val %.1f%%", last_meta, last_adapt, 100.0 * last_val);
+    // Until this run's first validation there is no success to show ("val -", not "nan%").
+    if (std::isnan(last_val))
+      std::snprintf(extra, sizeof extra, "meta %.4f adaptive %.4f val -", last_meta, last_adapt);
+    else
+      std::snprintf(extra, sizeof extra, "meta %.4f adaptive %.4f val %.1f%%", last_meta, last_adapt, 100.0 * last_val);
     progress.update(step - first_step, extra);
   }
   progress.finish();

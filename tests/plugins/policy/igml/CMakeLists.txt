@@ -10,9 +10,15 @@ fewgrasp_add_test(test_igml_dihedral
   LIBRARIES fewgrasp_learning)
 target_include_directories(test_igml_dihedral PRIVATE ${_igml})
 
-# train() end to end on the tiny dataset (the whole plugin compiled in).
-fewgrasp_add_test(test_igml_training
-  SOURCES igml_training_test.cpp ${_igml}/network.cpp ${_igml}/labels.cpp ${_igml}/loss.cpp ${_igml}/maml.cpp
-          ${_igml}/igml_policy.cpp ${_igml}/trainer.cpp ${_igml}/dihedral_average.cpp
-  LIBRARIES fewgrasp_learning)
-target_include_directories(test_igml_training PRIVATE ${_igml})
+# The whole plugin compiled once for the tests that drive IgmlPolicy itself.
+add_library(test_igml_plugin OBJECT
+  ${_igml}/network.cpp ${_igml}/labels.cpp ${_igml}/loss.cpp ${_igml}/maml.cpp ${_igml}/igml_policy.cpp
+  ${_igml}/trainer.cpp ${_igml}/dihedral_average.cpp ${_igml}/appearance_match.cpp)
+target_link_libraries(test_igml_plugin PUBLIC fewgrasp fewgrasp_learning PRIVATE fewgrasp_warnings)
+target_include_directories(test_igml_plugin PUBLIC ${_igml})
+
+# Appearance matching, and the policy using it.
+fewgrasp_add_test(test_igml_appearance SOURCES appearance_match_test.cpp LIBRARIES test_igml_plugin)
+
+# train() end to end on the tiny dataset.
+fewgrasp_add_test(test_igml_training SOURCES igml_training_test.cpp LIBRARIES test_igml_plugin)

@@ -1,0 +1,144 @@
+// Appearance matching: the unit features of each branch's target cells, the weights
+// ((1 + best cosine) / 2)^gamma they give a query's cells, and the policy's use of them.
+#include "appearance_match.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/core.hpp>
+#include <torch/torch.h>
+
+#include "fewgrasp/core/error.h"
+#include "flat_image.h"
+#include "igml_policy.h"
+
+namespace fewgrasp::igml {
+namespace {
+
+const PrimitiveChannels kLayout{2, 6, 3};  // 18 label channels: o1 0-8, o2 9-17
+
+TEST(AppearanceMatch, ExemplarsAreTheUnitFeaturesOfEachBranchsTargetCells) {
+  torch::Tensor f = torch::zeros({1, 3, 4, 4});
+  f[0][0][0][0] = 5.0;   // o1's target cell
+  f[0][1][3][3] = 0.5;   // o2's first target cell
+  f[0][2][3][2] = 2.0;   // o2's second
+  f[0][2][1][1] = 9.0;   // not a target cell of either branch
+  torch::Tensor y = torch::zeros({1, 18, 4, 4});
+  y[0][2][0][0] = 1.0;
+  y[0][9 + 0][3][3] = 1.0;
+  y[0][9 + 5][3][2] = 1.0;
+  y[0][9 + 6][1][1] = 1.0;  // a width map alone does not make a target cell
+  y[0][3][1][1] = -1.0;     // nor does the other target's -1
+  const auto e = targetExemplars(f, y, kLayout);
+  ASSERT_EQ(e.size(), 2u);
+  ASSERT_EQ(e[0].sizes(), (torch::IntArrayRef{1, 3}));
+  ASSERT_EQ(e[1].sizes(), (torch::IntArrayRef{2, 3}));
+  EXPECT_TRUE(torch::allclose(e[0][0], torch::tensor({1.0f, 0.0f, 0.0f})));
+  // Row-major order of the cells: (3, 2) before (3, 3).
+  EXPECT_TRUE(torch::allclose(e[1][0], torch::tensor({0.0f, 0.0f, 1.0f})));
+  EXPECT_TRUE(torch::allclose(e[1][1], torch::tensor({0.0f, 1.0f, 0.0f})));
+}
+
+TEST(AppearanceMatch, WeightIsTheBestMatchNotTheMean) {
+  torch::Tensor q = torch::zeros({1, 2, 1, 3});
+  q[0][0][0][0] = 3.0;   // along the first exemplar: cos 1 (0.71 to the exemplars' mean)
+  q[0][1][0][1] = 0.1;   // along the second: cos 1
+  q[0][0][0][2] = -2.0;  // opposite the first, orthogonal to the second: best cos 0
+  const std::vector<torch::Tensor> e{torch::tensor({{1.0f, 0.0f}, {0.0f, 1.0f}})};
+  const torch::Tensor w = appearanceWeights(q, e, 3.0);
+  ASSERT_EQ(w.sizes(), (torch::IntArrayRef{1, 1, 1, 3}));
+  EXPECT_NEAR(w[0][0][0][0].item<float>(), 1.0f, 1e-6);
+  EXPECT_NEAR(w[0][0][0][1].item<float>(), 1.0f, 1e-6);
+  EXPECT_NEAR(w[0][0][0][2].item<float>(), 0.125f, 1e-6);  // (1/2)^3
+  EXPECT_TRUE(torch::all(appearanceWeights(q, e, 0.0) == 1.0).item<bool>());
+}
+
+TEST(AppearanceMatch, EachImagesBestMatchingCellWeighsOne) {
+  // Two query images: the first has a cell along the exemplar (cos 1), the second's best cell
+  // is at 60 degrees (cos 0.5) and its other cell orthogonal (cos 0).
+  torch::Tensor q = torch::zeros({2, 2, 1, 2});
+  q[0][0][0][0] = 1.0;
+  q[0][1][0][1] = 1.0;
+  q[1][0][0][0] = 0.5;
+  q[1][1][0][0] = float(std::sqrt(0.75));
+  q[1][1][0][1] = 2.0;
+  const std::vector<torch::Tensor> e{torch::tensor({{1.0f, 0.0f}})};
+  const torch::Tensor w = appearanceWeights(q, e, 2.0);
+  EXPECT_NEAR(w[0][0][0][0].item<float>(), 1.0f, 1e-6);
+  EXPECT_NEAR(w[0][0][0][1].item<float>(), 0.25f, 1e-6);          // ((1 + 0) / (1 + 1))^2
+  EXPECT_NEAR(w[1][0][0][0].item<float>(), 1.0f, 1e-6);           // the second image's best
+  EXPECT_NEAR(w[1][0][0][1].item<float>(), 1.0f / 2.25f, 1e-6);   // ((1 + 0) / (1 + 0.5))^2
+}
+
+TEST(AppearanceMatch, BranchWithoutTargetCellsWeighsOne) {
+  torch::Tensor f = torch::rand({2, 3, 4, 4}) + 0.1;
+  torch::Tensor y = torch::zeros({2, 18, 4, 4});
+  y[1][4][2][2] = 1.0;  // o1 in the second image only; o2 nowhere
+  const auto e = targetExemplars(f, y, kLayout);
+  EXPECT_EQ(e[1].size(0), 0);
+  const torch::Tensor w = appearanceWeights(f, e, 8.0);
+  ASSERT_EQ(w.sizes(), (torch::IntArrayRef{2, 2, 4, 4}));
+  EXPECT_TRUE(torch::all(w.select(1, 1) == 1.0).item<bool>());
+  EXPECT_LT(w.select(1, 0).min().item<float>(), 1.0f);
+}
+
+TEST(AppearanceMatch, RejectsShapesThatDisagree) {
+  EXPECT_THROW(targetExemplars(torch::zeros({1, 3, 4, 4}), torch::zeros({1, 9, 4, 4}), kLayout), UsageError);
+  EXPECT_THROW(appearanceWeights(torch::zeros({1, 3, 4, 4}), {torch::zeros({2, 4})}, 1.0), UsageError);
+}
+
+// A textured picture, so that cells differ in their features.
+RgbdImage texturedImage() {
+  RgbdImage im = test::flatImage(448, 500, 0.6f, cv::Scalar::all(0));
+  cv::RNG rng(7);
+  rng.fill(im.rgb, cv::RNG::UNIFORM, cv::Scalar::all(0), cv::Scalar::all(256));
+  rng.fill(im.depth, cv::RNG::UNIFORM, cv::Scalar(0.5), cv::Scalar(0.7));
+  return im;
+}
+
+plugin::Params tinyPolicy(double gamma) {
+  plugin::Params p = plugin::Params::defaults(IgmlPolicy::schema(Variant::P));
+  p.set("compact_channels", std::vector<std::int64_t>{4, 4, 8, 8});
+  p.set("head_channels", std::int64_t(4));
+  p.set("appearance_gamma", gamma);
+  return p;
+}
+
+// Predicting the support image itself, with the eight views: each view's target cell is one of
+// the exemplars, so the map there is left as it is; elsewhere it can only fall.
+TEST(AppearanceMatch, PolicyKeepsTheDemonstratedCellAndLowersTheRest) {
+  SupportSet support;
+  SupportExample ex;
+  ex.image = texturedImage();
+  DemonstratedGrasp g;
+  g.grasp.x = 104;  // the centre of cell (row 14, column 6)
+  g.grasp.y = 232;
+  g.grasp.angle_deg = 30;
+  g.grasp.width_px = 40;
+  ex.targets = {g, std::nullopt};
+  support.examples.push_back(ex);
+
+  IgmlPolicy plain(tinyPolicy(0.0), Variant::P), matched(tinyPolicy(16.0), Variant::P);
+  plain.adapt(support);
+  matched.adapt(support);
+  const GraspMaps a = plain.predict(ex.image), b = matched.predict(ex.image);
+  ASSERT_EQ(a.branches.size(), 2u);
+  bool lowered = false;
+  for (std::size_t c = 0; c < a.branches[0].size(); ++c) {
+    const cv::Mat& pa = a.branches[0][c];
+    const cv::Mat& pb = b.branches[0][c];
+    EXPECT_NEAR(pb.at<float>(14, 6), pa.at<float>(14, 6), 1e-4 * pa.at<float>(14, 6) + 1e-7) << "channel " << c;
+    for (int r = 0; r < pa.rows; ++r)
+      for (int col = 0; col < pa.cols; ++col) {
+        EXPECT_LE(pb.at<float>(r, col), pa.at<float>(r, col) * (1 + 1e-4f) + 1e-7f);
+        lowered = lowered || pb.at<float>(r, col) < 0.9f * pa.at<float>(r, col);
+      }
+  }
+  EXPECT_TRUE(lowered) << "no cell was down-weighted";
+  // o2 has no target in the support set: its maps are not weighted.
+  EXPECT_LT(cv::norm(a.branches[1][0], b.branches[1][0], cv::NORM_INF), 1e-6);
+}
+
+}  // namespace
+}  // namespace fewgrasp::igml
