@@ -1,5 +1,6 @@
 // IGML speed on this machine (issue 4 targets: compact 5-shot adaptation <= 1 s, prediction
 // <= 50 ms per 448 x 448 image, one pass and with the eight-view test-time augmentation; ResNet-50-40 forward and one adaptation step measured).
+// PolicyAdapt / PolicyPredict time IgmlPolicy itself, as pipelines call it (appearance matching included).
 // Threads: FEWGRASP_BENCH_THREADS (default 1, the setting used while others share the machine).
 #include <cstdlib>
 
@@ -8,8 +9,8 @@
 #include <torch/utils.h>
 
 #include "fewgrasp/learning/seed.h"
-#include "appearance_match.h"
 #include "dihedral_average.h"
+#include "igml_policy.h"
 #include "labels.h"
 #include "maml.h"
 #include "network.h"
@@ -83,45 +84,57 @@ void Adapt(benchmark::State& state, const std::string& backbone) {
   for (auto _ : state) benchmark::DoNotOptimize(adapt(net, w, x, y, inner, false).weights.back().sum().item<float>());
 }
 
-// What appearance matching (appearance_gamma > 0, the default) adds to adaptation: the backbone
-// features of the support's eight turned and mirrored views and their target cells.
-void AppearanceExemplars(benchmark::State& state, const std::string& backbone) {
-  learning::setTorchThreads(threads());
-  const int shots = int(state.range(0));
-  torch::manual_seed(0);
-  Network net(config(backbone));
-  const auto w = net.initialWeights();
-  const PrimitiveLayout l = LabelGeometry{}.layout;
-  const PrimitiveChannels layout{net.config().branches, l.orientations, l.widths};
-  const torch::Tensor x = torch::rand({shots, 4, 448, 448});
-  const torch::Tensor y = supportLabels(shots);
-  torch::NoGradGuard g;
-  for (auto _ : state) {
-    const auto [vx, vy] = dihedralViews(x, y, layout);
-    benchmark::DoNotOptimize(targetExemplars(net.features(vx, w), vy, layout).back().sum().item<float>());
-  }
+// A random 448 x 448 RGB-D picture through a centred pinhole camera.
+RgbdImage randomImage(int seed) {
+  PinholeIntrinsics k;
+  k.fx = k.fy = 500;
+  k.cx = k.cy = 224;
+  k.width = k.height = 448;
+  RgbdImage im;
+  im.camera = CameraModel(k, Eigen::Isometry3d::Identity());
+  im.rgb = cv::Mat(448, 448, CV_8UC3);
+  im.depth = cv::Mat(448, 448, CV_32FC1);
+  cv::RNG rng(seed);
+  rng.fill(im.rgb, cv::RNG::UNIFORM, cv::Scalar::all(0), cv::Scalar::all(256));
+  rng.fill(im.depth, cv::RNG::UNIFORM, cv::Scalar(0.5), cv::Scalar(0.7));
+  return im;
 }
 
-// The eight-view prediction with each view's maps weighted by appearance matching against the
-// exemplars of five support images (the policy's default).
-void PredictDihedralAppearance(benchmark::State& state, const std::string& backbone) {
-  learning::setTorchThreads(threads());
-  torch::manual_seed(0);
-  Network net(config(backbone));
-  const auto w = net.initialWeights();
-  const PrimitiveLayout l = LabelGeometry{}.layout;
-  const PrimitiveChannels layout{net.config().branches, l.orientations, l.widths};
-  torch::NoGradGuard g;
-  const auto [vx, vy] = dihedralViews(torch::rand({5, 4, 448, 448}), supportLabels(5), layout);
-  const auto exemplars = targetExemplars(net.features(vx, w), vy, layout);
-  const torch::Tensor x = torch::rand({1, 4, 448, 448});
-  const auto once = [&](const torch::Tensor& in) {
-    const torch::Tensor f = net.features(in, w);
-    const torch::Tensor p = torch::sigmoid(net.head(f, w));
-    const torch::Tensor weights = appearanceWeights(f, exemplars, 32.0);
-    return (p.view({p.size(0), layout.branches, -1, p.size(2), p.size(3)}) * weights.unsqueeze(2)).view(p.sizes());
-  };
-  for (auto _ : state) benchmark::DoNotOptimize(dihedralAverage(x, layout, once, true).sum().item<float>());
+// The policy as pipelines use it (compact, untrained weights, eight views): adapt() on a
+// k-shot support set, then predict() on a query; appearance matching on (range 1 = 1, the
+// default gamma 32) or off (0).
+plugin::Params policyParams(bool matching) {
+  plugin::Params p = plugin::Params::defaults(IgmlPolicy::schema(Variant::P));
+  p.set("threads", std::int64_t(threads()));
+  p.set("appearance_gamma", matching ? 32.0 : 0.0);
+  return p;
+}
+
+SupportSet supportSet(int shots) {
+  SupportSet s;
+  for (int i = 0; i < shots; ++i) {
+    SupportExample ex;
+    ex.image = randomImage(i);
+    DemonstratedGrasp a, b;
+    a.grasp.x = 100 + 10 * i; a.grasp.y = 200; a.grasp.angle_deg = 30; a.grasp.width_px = 40;
+    b.grasp.x = 300; b.grasp.y = 120 + 10 * i; b.grasp.angle_deg = 120; b.grasp.width_px = 80;
+    ex.targets = {a, b};
+    s.examples.push_back(ex);
+  }
+  return s;
+}
+
+void PolicyAdapt(benchmark::State& state) {
+  IgmlPolicy policy(policyParams(state.range(1) != 0), Variant::P);
+  const SupportSet support = supportSet(int(state.range(0)));
+  for (auto _ : state) policy.adapt(support);
+}
+
+void PolicyPredict(benchmark::State& state) {
+  IgmlPolicy policy(policyParams(state.range(0) != 0), Variant::P);
+  policy.adapt(supportSet(5));
+  const RgbdImage query = randomImage(99);
+  for (auto _ : state) benchmark::DoNotOptimize(policy.predict(query).branches.size());
 }
 
 void MetaStep(benchmark::State& state, const std::string& backbone, bool second_order) {
@@ -145,8 +158,9 @@ void MetaStep(benchmark::State& state, const std::string& backbone, bool second_
 BENCHMARK_CAPTURE(Predict, compact, std::string("compact"))->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(PredictDihedral, compact, std::string("compact"))->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(Adapt, compact, std::string("compact"))->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK_CAPTURE(AppearanceExemplars, compact, std::string("compact"))->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK_CAPTURE(PredictDihedralAppearance, compact, std::string("compact"))->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// Policy level (compact): shots x appearance matching off / on; prediction after 5-shot adaptation.
+BENCHMARK(PolicyAdapt)->ArgNames({"shots", "matching"})->Args({1, 0})->Args({1, 1})->Args({5, 0})->Args({5, 1})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(PolicyPredict)->ArgName("matching")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(MetaStep, compact_second_order, std::string("compact"), true)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(MetaStep, compact_first_order, std::string("compact"), false)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(Predict, resnet50_40, std::string("resnet50_40"))->Unit(benchmark::kMillisecond)->Iterations(3);

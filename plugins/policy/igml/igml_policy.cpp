@@ -35,12 +35,12 @@ plugin::ParamSchema IgmlPolicy::schema(Variant variant) {
          "batch); none: the support set as given, as the paper")
       .oneOf({"none", "dihedral"});
   // Why on by default (not in the paper): nearly every wrong grasp was on the wrong object; with
-  // gamma 32 the shipped IGML-P gains 12 examples of 180 on the held-out examples of the
-  // training tasks (docs/RESULTS.md, "Appearance matching").
+  // gamma 32 the shipped IGML-P gains 13 examples of 180 (5-shot; 1-shot loses 8) on the
+  // held-out examples of the training tasks (docs/RESULTS.md, "Appearance matching").
   s.number("appearance_gamma", 32.0,
            "weight each branch's confidence by ((1 + c) / (1 + c_top))^gamma, c the best cosine between a cell's "
            "backbone features and those of the support's target cells (all eight turned and mirrored views), c_top the "
-           "best c in the image; 0: off, as the paper")
+           "best c in the view (the views' mean is then divided by its largest mean weight); 0: off, as the paper")
       .range(0, 1000);
   s.integer("threads", 1, "torch threads").range(1, 64);
   s.integer("init_seed", 0, "seed of the initial weights when no checkpoint is given").atLeast(0);
@@ -155,25 +155,39 @@ torch::Tensor IgmlPolicy::logits(const torch::Tensor& x) const {
 
 GraspMaps IgmlPolicy::predict(const RgbdImage& image) {
   const torch::Tensor x = learning::imageToTensor(image, input_).unsqueeze(0);
-  const auto probabilities = [&](const torch::Tensor& in) {
-    if (exemplars_.empty()) return torch::sigmoid(logits(in));
+  const std::int64_t nb = net_->config().branches, per = labels_.layout.channels();
+  const bool matching = !exemplars_.empty();
+  // With appearance matching each view gives its weighted maps and then its weights, repeated
+  // over each branch's channels so that the views' orientation remapping leaves them as they
+  // are. Their mean over the views says how far the views agree on the best-looking cell.
+  const auto view = [&](const torch::Tensor& in) {
+    if (!matching) return torch::sigmoid(logits(in));
     torch::NoGradGuard guard;
     const torch::Tensor f = features(in);
     const torch::Tensor prob = torch::sigmoid(net_->head(f, phi_));
-    const auto& l = labels_.layout;
-    const torch::Tensor weights = appearanceWeights(f, exemplars_, appearance_gamma_);  // [V, branches, h, w]
-    return (prob.view({prob.size(0), weights.size(1), l.channels(), prob.size(2), prob.size(3)}) * weights.unsqueeze(2))
-        .view(prob.sizes());
+    const auto v = prob.size(0), h = prob.size(2), w = prob.size(3);
+    const torch::Tensor weights = appearanceWeights(f, exemplars_, appearance_gamma_).unsqueeze(2);  // [V, nb, 1, h, w]
+    const torch::Tensor weighted = (prob.view({v, nb, per, h, w}) * weights).view(prob.sizes());
+    return torch::cat({weighted, weights.expand({v, nb, per, h, w}).reshape({v, nb * per, h, w})}, 1);
   };
-  const torch::Tensor p =
-      (dihedral_ ? dihedralAverage(x, primitiveChannels(), probabilities, /*one_batch=*/net_->config().norm != Norm::Batch)
-                 : probabilities(x))[0];
+  PrimitiveChannels layout = primitiveChannels();
+  if (matching) layout.branches *= 2;  // the weights travel as a second set of branches
+  const torch::Tensor out =
+      (dihedral_ ? dihedralAverage(x, layout, view, /*one_batch=*/net_->config().norm != Norm::Batch) : view(x))[0];
+  torch::Tensor p = out;
+  if (matching) {
+    const auto h = out.size(1), w = out.size(2);
+    // Divide by the largest mean weight: where the views agree on the best-looking cell this
+    // is 1; where they do not, the best cell's confidence is restored to what one view gives.
+    const torch::Tensor mean_weights = out.narrow(0, nb * per, nb * per).view({nb, per, h, w}).select(1, 0);
+    const torch::Tensor top = mean_weights.amax({1, 2}).clamp_min(1e-12).view({nb, 1, 1, 1});
+    p = (out.narrow(0, 0, nb * per).view({nb, per, h, w}) / top).view({nb * per, h, w});
+  }
   GraspMaps maps;
   maps.encoding = MapEncoding::GraspPrimitives;
   maps.layout = labels_.layout;
   maps.image_size = cv::Size(image.width(), image.height());
-  const int per = labels_.layout.channels();
-  for (int b = 0; b < net_->config().branches; ++b) {
+  for (int b = 0; b < nb; ++b) {
     std::vector<cv::Mat> channels;
     for (int c = 0; c < per; ++c) channels.push_back(learning::tensorToMat(p[b * per + c]));
     maps.branches.push_back(std::move(channels));
