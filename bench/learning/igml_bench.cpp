@@ -101,8 +101,8 @@ RgbdImage randomImage(int seed) {
 }
 
 // The policy as pipelines use it (compact, untrained weights, eight views): adapt() on a
-// k-shot support set, then predict() on a query; appearance matching on (range 1 = 1, the
-// default gamma 32) or off (0).
+// k-shot support set, then predict() on a query, with appearance matching at its default
+// gamma of 32 (matching = 1) or off (matching = 0).
 plugin::Params policyParams(bool matching) {
   plugin::Params p = plugin::Params::defaults(IgmlPolicy::schema(Variant::P));
   p.set("threads", std::int64_t(threads()));
