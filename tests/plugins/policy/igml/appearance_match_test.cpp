@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/core.hpp>
 #include <torch/torch.h>
@@ -89,9 +90,9 @@ TEST(AppearanceMatch, RejectsShapesThatDisagree) {
 }
 
 // A textured picture, so that cells differ in their features.
-RgbdImage texturedImage() {
+RgbdImage texturedImage(std::uint64_t seed = 7) {
   RgbdImage im = test::flatImage(448, 500, 0.6f, cv::Scalar::all(0));
-  cv::RNG rng(7);
+  cv::RNG rng(seed);
   rng.fill(im.rgb, cv::RNG::UNIFORM, cv::Scalar::all(0), cv::Scalar::all(256));
   rng.fill(im.depth, cv::RNG::UNIFORM, cv::Scalar(0.5), cv::Scalar(0.7));
   return im;
@@ -138,6 +139,47 @@ TEST(AppearanceMatch, PolicyKeepsTheDemonstratedCellAndLowersTheRest) {
   EXPECT_TRUE(lowered) << "no cell was down-weighted";
   // o2 has no target in the support set: its maps are not weighted.
   EXPECT_LT(cv::norm(a.branches[1][0], b.branches[1][0], cv::NORM_INF), 1e-6);
+}
+
+// A head that says 0.5 everywhere (its last convolution zeroed, no adaptation step), and a
+// query that shares nothing with the support: each view's best-matching cell lies elsewhere, so
+// the views' mean weight stays below 1 everywhere. Dividing by its largest value gives that cell
+// the confidence one view gives (0.5) and leaves every other cell below it.
+TEST(AppearanceMatch, PolicyGivesTheBestMeanMatchTheConfidenceOfOneView) {
+  SupportSet support;
+  SupportExample ex;
+  ex.image = texturedImage();
+  DemonstratedGrasp g;
+  g.grasp.x = 104;
+  g.grasp.y = 232;
+  g.grasp.angle_deg = 30;
+  g.grasp.width_px = 40;
+  ex.targets = {g, std::nullopt};
+  support.examples.push_back(ex);
+
+  plugin::Params p = tinyPolicy(16.0);
+  p.set("inner_steps", std::int64_t(0));
+  IgmlPolicy policy(p, Variant::P);
+  auto& theta = policy.metaWeights();
+  const auto& info = policy.network().params();
+  ASSERT_EQ(info.back().name, "head.conv2.bias");
+  ASSERT_EQ(info[info.size() - 2].name, "head.conv2.weight");
+  theta.back().zero_();
+  theta[theta.size() - 2].zero_();
+  policy.adapt(support);
+
+  const GraspMaps maps = policy.predict(texturedImage(11));
+  for (std::size_t c = 0; c < maps.branches[0].size(); ++c) {
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(maps.branches[0][c], &lo, &hi);
+    EXPECT_NEAR(hi, 0.5, 1e-5) << "channel " << c;
+    EXPECT_LT(lo, 0.45) << "channel " << c << ": no cell was down-weighted";
+  }
+  // o2 has no target in the support set: 0.5 everywhere, unweighted.
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(maps.branches[1][0], &lo, &hi);
+  EXPECT_NEAR(lo, 0.5, 1e-6);
+  EXPECT_NEAR(hi, 0.5, 1e-6);
 }
 
 }  // namespace
