@@ -98,6 +98,21 @@ RgbdImage texturedImage(std::uint64_t seed = 7) {
   return im;
 }
 
+// One textured support image whose o1 target is at the centre of cell (row 14, column 6); no o2.
+SupportSet oneTargetSupport() {
+  SupportExample ex;
+  ex.image = texturedImage();
+  DemonstratedGrasp g;
+  g.grasp.x = 104;
+  g.grasp.y = 232;
+  g.grasp.angle_deg = 30;
+  g.grasp.width_px = 40;
+  ex.targets = {g, std::nullopt};
+  SupportSet support;
+  support.examples.push_back(ex);
+  return support;
+}
+
 plugin::Params tinyPolicy(double gamma) {
   plugin::Params p = plugin::Params::defaults(IgmlPolicy::schema(Variant::P));
   p.set("compact_channels", std::vector<std::int64_t>{4, 4, 8, 8});
@@ -109,16 +124,8 @@ plugin::Params tinyPolicy(double gamma) {
 // Predicting the support image itself, with the eight views: each view's target cell is one of
 // the exemplars, so the map there is left as it is; elsewhere it can only fall.
 TEST(AppearanceMatch, PolicyKeepsTheDemonstratedCellAndLowersTheRest) {
-  SupportSet support;
-  SupportExample ex;
-  ex.image = texturedImage();
-  DemonstratedGrasp g;
-  g.grasp.x = 104;  // the centre of cell (row 14, column 6)
-  g.grasp.y = 232;
-  g.grasp.angle_deg = 30;
-  g.grasp.width_px = 40;
-  ex.targets = {g, std::nullopt};
-  support.examples.push_back(ex);
+  const SupportSet support = oneTargetSupport();
+  const SupportExample& ex = support.examples[0];
 
   IgmlPolicy plain(tinyPolicy(0.0), Variant::P), matched(tinyPolicy(16.0), Variant::P);
   plain.adapt(support);
@@ -146,16 +153,7 @@ TEST(AppearanceMatch, PolicyKeepsTheDemonstratedCellAndLowersTheRest) {
 // the views' mean weight stays below 1 everywhere. Dividing by its largest value gives that cell
 // the confidence one view gives (0.5) and leaves every other cell below it.
 TEST(AppearanceMatch, PolicyGivesTheBestMeanMatchTheConfidenceOfOneView) {
-  SupportSet support;
-  SupportExample ex;
-  ex.image = texturedImage();
-  DemonstratedGrasp g;
-  g.grasp.x = 104;
-  g.grasp.y = 232;
-  g.grasp.angle_deg = 30;
-  g.grasp.width_px = 40;
-  ex.targets = {g, std::nullopt};
-  support.examples.push_back(ex);
+  const SupportSet support = oneTargetSupport();
 
   plugin::Params p = tinyPolicy(16.0);
   p.set("inner_steps", std::int64_t(0));
