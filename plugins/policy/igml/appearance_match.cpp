@@ -42,7 +42,7 @@ torch::Tensor appearanceWeights(const torch::Tensor& features, const std::vector
       throw UsageError("appearanceWeights: exemplars must be [K, " + std::to_string(features.size(1)) + "]");
     // The cosines as a 1 x 1 convolution, which runs on libtorch's own thread pool like the rest
     // of the network: as a matrix product it went to OpenBLAS, whose threads then spun beside
-    // that pool and slowed the next convolutions by half on two threads.
+    // that pool and nearly doubled the time of the convolutions after it on two threads.
     const torch::Tensor best = torch::conv2d(unit, e.view({e.size(0), e.size(1), 1, 1})).amax(1);  // [N, h, w]
     // Relative to the image's best-matching cell, which keeps its confidence: the policy's
     // scores stay what pipelines' thresholds expect where the demonstrated object is seen.
