@@ -21,7 +21,13 @@ camera:
 catalogue:
   train_objects: 122
   test_objects: 47
-  families: []          # empty = all 14 families (see docs/world.md)
+  families: []          # empty = all 14 seen families (see docs/world.md)
+  # Beside the seen families: procedural part assemblies whose designated part is drawn at
+  # random (training only), and held-out families that no training task uses, with the
+  # validation families apart from the test families.
+  assembly_objects: 60
+  unseen_validation_objects: 16   # 4 families x 4
+  unseen_test_objects: 48         # 12 families x 4
 
 # Arrangements. N: few objects well apart; C: object-rich, close; D: dense, distractors may
 # rest on each other. Targets are never covered, keep free finger zones, and show at least
@@ -48,14 +54,17 @@ noise:
   background_change: true
 
 splits:
-  # 90 tasks x 41 examples: 39 for meta-training, 2 held out (the paper's "Trained" column).
+  # 150 tasks x 41 examples: 39 for meta-training, 2 held out (the paper's "Trained" column).
+  # Targets and distractors come from the seen families' train objects and the assemblies;
+  # half of the examples are rendered with the noise options (lighting, shadows, depth).
   train:
     pool: train
-    tasks: 90
+    tasks: 150
     clutter: [N, C, D]
     support: 5            # the first 5 training examples serve as demonstrations
     query: 2              # held-out examples
     training: 39
+    look_variation: 0.5
   # Test Set 1: 30 tasks (10 N, 10 C, 10 D) x 6 queries = 180 images; distractors need not be in d_sup.
   test1:
     pool: test
@@ -80,6 +89,28 @@ splits:
     support: 5
     query: 6
     noise: true
+  # Held-out families. Choose models and settings on val_unseen (its own 4 families), never
+  # on the two unseen test sets (12 other families, Test Sets 1 and 2 layout).
+  val_unseen:
+    pool: unseen_validation
+    tasks: 24
+    clutter: [N, C, D]
+    support: 5
+    query: 6
+  test1_unseen:
+    pool: unseen_test
+    tasks: 30
+    clutter: [N, C, D]
+    support: 5
+    query: 6
+    query_distractors: any
+  test2_unseen:
+    pool: unseen_test
+    tasks: 30
+    clutter: [N, C, D]
+    support: 5
+    query: 6
+    query_distractors: from_support
 
 output:
   png_compression: 1

@@ -6,6 +6,9 @@ seed: 7
 catalogue:
   train_objects: 16
   test_objects: 14
+  assembly_objects: 4
+  unseen_validation_objects: 4
+  unseen_test_objects: 12
 splits:
   train:
     pool: train
@@ -34,3 +37,15 @@ splits:
     support: 2
     query: 2
     noise: true
+  val_unseen:
+    pool: unseen_validation
+    tasks: 1
+    clutter: [C]
+    support: 2
+    query: 2
+  test1_unseen:
+    pool: unseen_test
+    tasks: 2
+    clutter: [N, D]
+    support: 2
+    query: 2

@@ -10,7 +10,7 @@ evaluation:
   dataset: ../../build-igml/datasets/default
   output: ../../build-igml/eval/table1
   shots: [1, 5]
-  splits: [test1, test2, noise, train]
+  splits: [test1, test2, noise, train, val_unseen, test1_unseen, test2_unseen]
 policies:
   - name: IGML-P
     plugin: igml_p

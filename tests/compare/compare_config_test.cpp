@@ -82,10 +82,10 @@ policies:
 }
 
 TEST(CompareRun, TableColumnsFollowTableI) {
-  EXPECT_EQ(tableColumn("test1", dataset::Clutter::NonCluttered), "TS1 N");
-  EXPECT_EQ(tableColumn("test2", dataset::Clutter::Dense), "TS2 D");
-  EXPECT_EQ(tableColumn("noise", dataset::Clutter::Dense), "Noise");
-  EXPECT_EQ(tableColumn("train", dataset::Clutter::Cluttered), "Trained");
+  EXPECT_EQ(tableColumn("test1", "N"), "TS1 N");
+  EXPECT_EQ(tableColumn("test2", "D"), "TS2 D");
+  EXPECT_EQ(tableColumn("noise", "D"), "Noise");
+  EXPECT_EQ(tableColumn("train", "C"), "Trained");
 }
 
 DecodedGrasp decoded(int branch, double x, double score) {

@@ -2,6 +2,8 @@
 // turn first, and a turned copy the picture does not show is dropped.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -45,18 +47,26 @@ double angleGap(double a, double b) {
 
 }  // namespace
 
-TEST(Families, BoxAndHoleBlockAreSymmetricTheOthersAreNot) {
+// The families that look the same turned, with their order; every other family has none.
+const std::map<std::string, int>& symmetricFamilies() {
+  static const std::map<std::string, int> orders = {{"box", 2},   {"hole_block", 4}, {"dumbbell", 2}, {"cross", 4},
+                                                    {"ring", 8},  {"star", 5},       {"tripod", 3}};
+  return orders;
+}
+
+TEST(Families, OnlyTheSymmetricFamiliesDeclareTurns) {
   for (const auto& f : families()) {
     Rng rng(5);
     const ObjectModel m = f.build(f.name + "_x", rng);
-    const int expected = f.name == "box" ? 2 : f.name == "hole_block" ? 4 : 1;
+    const auto it = symmetricFamilies().find(f.name);
+    const int expected = it == symmetricFamilies().end() ? 1 : it->second;
     for (const auto& dp : m.points) EXPECT_EQ(dp.symmetry_order, expected) << f.name;
   }
 }
 
 TEST(Families, ASymmetricObjectCoversTheSamePlacesWhenTurned) {
   // The symmetry is real: a point lies on the object exactly when it does turned by 360/n.
-  for (const std::string name : {"box", "hole_block"})
+  for (const auto& [name, order] : symmetricFamilies())
     for (std::uint64_t seed = 0; seed < 6; ++seed) {
       Rng rng(seed);
       const ObjectModel m = family(name).build(name + "_x", rng);

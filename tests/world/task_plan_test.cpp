@@ -7,6 +7,7 @@
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/pipeline/diagnostics.h"
 #include "fewgrasp/pipeline/yaml_config.h"
+#include "fewgrasp/world/families.h"
 #include "fewgrasp/world/task_plan.h"
 
 using namespace fewgrasp;
@@ -26,7 +27,7 @@ WorldConfig tinyConfig() { return WorldConfig::load(std::string(FEWGRASP_SOURCE_
 TEST(WorldPlan, PaperCountsTrainingSet) {
   const auto& p = paperPlan();
   const auto train = p.tasksOf("train");
-  ASSERT_EQ(train.size(), 90u);
+  ASSERT_EQ(train.size(), 150u);
   std::set<std::string> objects;
   for (const auto* t : train) {
     EXPECT_EQ(t->examples.size(), 41u);
@@ -35,7 +36,7 @@ TEST(WorldPlan, PaperCountsTrainingSet) {
     EXPECT_EQ(held, 2);
     for (auto i : t->targets) objects.insert(p.catalogue->at(i).model->id);
   }
-  EXPECT_EQ(objects.size(), 122u) << "90 training tasks over 122 distinct objects";
+  EXPECT_EQ(objects.size(), 182u) << "150 training tasks over 122 seen-family objects and 60 assemblies";
 }
 
 TEST(WorldPlan, PaperCountsTestSets) {
@@ -68,7 +69,7 @@ TEST(WorldPlan, TestObjectsShareNoInstanceWithTrainingObjects) {
     auto& dst = t.split == "train" ? trainUsed : testUsed;
     for (auto i : t.targets) dst.insert(p.catalogue->at(i).model->id);
     for (auto i : t.distractor_pool) dst.insert(p.catalogue->at(i).model->id);
-    const Pool want = t.split == "train" ? Pool::Train : Pool::Test;
+    const Pool want = splitPool(t.split);
     for (auto i : t.targets) EXPECT_EQ(p.catalogue->at(i).pool, want) << t.split << "/" << t.id;
     for (auto i : t.distractor_pool) EXPECT_EQ(p.catalogue->at(i).pool, want) << t.split << "/" << t.id;
   }
@@ -79,11 +80,20 @@ TEST(WorldPlan, TestObjectsShareNoInstanceWithTrainingObjects) {
   for (auto i : p.catalogue->pool(Pool::Test)) EXPECT_EQ(trainModels.count(p.catalogue->at(i).model.get()), 0u);
 }
 
-TEST(WorldPlan, EveryFamilyIsInBothPools) {
+TEST(WorldPlan, EverySeenFamilyIsInBothPoolsAndEveryOtherInItsOwnOnly) {
   const auto& p = paperPlan();
   std::map<std::string, std::set<Pool>> pools;
   for (const auto& e : p.catalogue->entries()) pools[e.model->family].insert(e.pool);
-  for (const auto& [family, ps] : pools) EXPECT_EQ(ps.size(), 2u) << family;
+  for (const auto& f : families()) {
+    SCOPED_TRACE(f.name);
+    ASSERT_TRUE(pools.count(f.name)) << "no object of the family in the default world";
+    switch (f.group) {
+      case FamilyGroup::Seen: EXPECT_EQ(pools[f.name], (std::set<Pool>{Pool::Train, Pool::Test})); break;
+      case FamilyGroup::Assembly: EXPECT_EQ(pools[f.name], std::set<Pool>{Pool::Train}); break;
+      case FamilyGroup::HeldOutValidation: EXPECT_EQ(pools[f.name], std::set<Pool>{Pool::UnseenValidation}); break;
+      case FamilyGroup::HeldOutTest: EXPECT_EQ(pools[f.name], std::set<Pool>{Pool::UnseenTest}); break;
+    }
+  }
 }
 
 TEST(WorldPlan, SameSeedSamePlanOtherSeedOtherPlan) {

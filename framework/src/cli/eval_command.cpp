@@ -36,11 +36,12 @@ struct PolicyChoice {
 };
 
 /// The Table I column of a task: split and clutter (N / C / D), or Noise / Trained.
-std::string columnOf(const dataset::Task& t) {
-  if (t.split == "noise") return "Noise";
-  if (t.split == "train") return "Trained";
-  const std::string prefix = t.split == "test1" ? "TS1 " : "TS2 ";
-  return prefix + dataset::toString(t.clutter);
+std::string columnOf(const dataset::Task& t) { return evaluation::tableColumn(t.split, dataset::toString(t.clutter)); }
+
+/// Whether an object belongs to a family no training task uses, by its pool in objects.yaml.
+std::string familyGroup(const dataset::ObjectInfo* o) {
+  if (!o) return "unknown";
+  return o->pool == "unseen_validation" || o->pool == "unseen_test" ? "unseen" : "seen";
 }
 
 void runEval(const EvalOptions& o) {
@@ -56,13 +57,16 @@ void runEval(const EvalOptions& o) {
   schema.path("output", std::string(""), "folder for table.md, table.csv and examples.csv");
   schema.integers("shots", std::vector<std::int64_t>{1, 5}, "support shots to evaluate").range(1, 20);
   schema.texts("splits", std::vector<std::string>{"test1", "test2", "noise", "train"},
-               "splits to evaluate (train = the 'Trained' column, on the held-out examples)");
+               "splits to evaluate (train = the 'Trained' column, on the held-out examples; val_unseen, "
+               "test1_unseen, test2_unseen = the held-out families)");
   schema.integer("max_tasks", 0, "evaluate at most this many tasks per split (0 = all)").atLeast(0);
   const plugin::Params ep = cfg.readParams(schema, root["evaluation"], "evaluation");
   for (const auto& s : ep.get<std::vector<std::string>>("splits"))
-    if (s != "train" && s != "test1" && s != "test2" && s != "noise")
-      cfg.problem(root["evaluation"]["splits"], "evaluation.splits",
-                  "value '" + s + "': expected a list of train, test1, test2, noise");
+    try {
+      evaluation::tableColumns({s});
+    } catch (const InputError& e) {
+      cfg.problem(root["evaluation"]["splits"], "evaluation.splits", e.what());
+    }
 
   std::vector<PolicyChoice> policies;
   const YAML::Node pn = root["policies"];
@@ -126,7 +130,13 @@ void runEval(const EvalOptions& o) {
   std::shared_ptr<Decoder> dec;
   if (decoder) dec = registry().create<Decoder>(decoder->plugin, decoder->params);
 
-  evaluation::SuccessTable table;
+  evaluation::SuccessTable table(evaluation::tableColumns(splits));
+  // Per target family: how often a branch whose target is of that family was right. Rows are
+  // (family, seen / unseen), columns the policies' shot counts.
+  std::vector<std::string> runColumns;
+  for (const PolicyChoice& pc : policies)
+    for (const std::int64_t k : shots) runColumns.push_back(pc.name + " " + std::to_string(k) + "-shot");
+  evaluation::SuccessTable families(runColumns, {"Target family", "Group"});
   std::ostringstream examples;
   examples << "method,shots,split,task,column,example,success,o1_status,o2_status,o1_position_cells,o2_position_cells,"
               "o1_angle_deg,o2_angle_deg,o1_on,o2_on\n";
@@ -142,6 +152,10 @@ void runEval(const EvalOptions& o) {
         for (const auto& e : r.examples) {
           table.at(pc.name, shot_label, columnOf(*t)).add(e.judgement.success());
           const auto& b = e.judgement.branches;
+          for (std::size_t i = 0; i < b.size() && i < 2; ++i) {
+            const dataset::ObjectInfo* o = ds.object(t->targets[i]);
+            families.at(o ? o->family : t->targets[i], familyGroup(o), pc.name + " " + shot_label).add(b[i].correct());
+          }
           examples << csvField(pc.name) << "," << shot_label << "," << t->split << "," << t->id << ","
                    << columnOf(*t) << "," << csvField(e.example_id) << "," << (e.judgement.success() ? 1 : 0);
           for (std::size_t i = 0; i < 2; ++i) examples << "," << (i < b.size() ? evaluation::toString(b[i].status) : "");
@@ -157,11 +171,21 @@ void runEval(const EvalOptions& o) {
   }
   progress.finish();
   const std::string md = table.toMarkdown();
+  // Families grouped seen first, each group in the order the tasks met them.
+  evaluation::SuccessTable byFamily(runColumns, {"Target family", "Group"});
+  for (const char* group : {"seen", "unseen", "unknown"})
+    for (const auto& [family, g] : families.rows())
+      if (g == group)
+        for (const auto& c : runColumns) byFamily.at(family, g, c) = families.get(family, g, c);
+  const std::string familyMd = byFamily.toMarkdown();
   writeTextAtomically(out / "table.md", md);
   writeTextAtomically(out / "table.csv", table.toCsv());
+  writeTextAtomically(out / "families.md", familyMd);
+  writeTextAtomically(out / "families.csv", byFamily.toCsv());
   writeTextAtomically(out / "examples.csv", examples.str());
-  std::cout << md << "\nwritten: " << (out / "table.md").string() << ", " << (out / "table.csv").string() << ", "
-            << (out / "examples.csv").string() << "\n";
+  std::cout << md << "\nBranches right by target family:\n" << familyMd << "\nwritten: " << (out / "table.md").string()
+            << ", " << (out / "table.csv").string() << ", " << (out / "families.md").string() << ", "
+            << (out / "families.csv").string() << ", " << (out / "examples.csv").string() << "\n";
 }
 
 void addEvalCommand(CLI::App& app, const GlobalOptions&) {
@@ -170,7 +194,8 @@ void addEvalCommand(CLI::App& app, const GlobalOptions&) {
       "eval",
       "Evaluate policies with the paper's metric (position and width within 2 cells, rotation within 24 degrees, "
       "both o1 and o2 right without confusion) on a dataset's test sets; prints Table I (N / C / D for Test Sets 1 "
-      "and 2, Noise, Trained; 1-shot and 5-shot) and writes table.md, table.csv and examples.csv. The YAML file has "
+      "and 2, Noise, Trained; U-TS1, U-TS2, U-Val for the held-out families; 1-shot and 5-shot), the share of "
+      "branches right per target family, and writes table.md, table.csv, families.md, families.csv and examples.csv. The YAML file has "
       "keys evaluation {dataset, output, shots, splits, max_tasks}, policies [{name, plugin, params}], decoder.");
   cmd->add_option("CONFIG", o->config, "Evaluation file (.yaml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--output", o->output, "Output folder (overrides evaluation.output)");

@@ -11,6 +11,7 @@
 #include "fewgrasp/core/progress.h"
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/pipeline/diagnostics.h"
+#include "fewgrasp/world/world_config.h"
 #include "format.h"
 #include "yaml_read.h"
 
@@ -25,6 +26,16 @@ std::string CheckProblem::format() const {
 }
 
 namespace {
+
+// The pool whose objects a split's tasks must use ("" for a split the format does not know,
+// which the split listing reports on its own).
+std::string expectedPool(const std::string& split) {
+  try {
+    return world::toString(world::splitPool(split));
+  } catch (const InputError&) {
+    return "";
+  }
+}
 
 class Checker {
  public:
@@ -178,7 +189,7 @@ CheckReport check(const fs::path& dir, bool progress) {
       detail::readTask(*cfg, td, sc.name, t);
       c.addAll(*cfg);
       const fs::path tf = td / detail::kTaskFile;
-      const std::string wantPool = sc.name == "train" ? "train" : "test";
+      const std::string wantPool = expectedPool(sc.name);
       for (int b = 0; b < 2; ++b) {
         auto it = pools.find(t.targets[b]);
         if (it == pools.end()) c.add(tf, "targets[" + std::to_string(b) + "].object '" + t.targets[b] + "' is not in objects.yaml");
@@ -212,7 +223,7 @@ CheckReport check(const fs::path& dir, bool progress) {
     const Task& t = p.task;
     report.tasks++;
     std::set<std::string> seen;
-    const std::string wantPool = t.split == "train" ? "train" : "test";
+    const std::string wantPool = expectedPool(t.split);
     for (const auto* list : {&t.support, &t.query, &t.training, &t.held_out}) {
       for (const auto& e : *list) {
         if (!seen.insert(e.id).second) continue;

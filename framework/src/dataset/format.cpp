@@ -8,6 +8,9 @@
 
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/csv.h"
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/world/catalogue.h"
+#include "fewgrasp/world/world_config.h"
 #include "yaml_read.h"
 
 namespace fs = std::filesystem;
@@ -356,7 +359,7 @@ bool readDatasetInfo(YamlConfig& cfg, DatasetInfo& out, std::vector<SplitCount>&
   }
   splits.clear();
   if (isMap(cfg, root["splits"], "splits")) {
-    cfg.checkKeys(root["splits"], "splits", {"train", "test1", "test2", "noise"});
+    cfg.checkKeys(root["splits"], "splits", world::splitNames());
     for (const auto& kv : root["splits"]) {
       SplitCount s;
       s.name = kv.first.Scalar();
@@ -413,8 +416,11 @@ bool readObjects(YamlConfig& cfg, std::vector<ObjectInfo>& out) {
       info.id = readString(cfg, ob, "id", p).value_or("");
       info.family = readString(cfg, ob, "family", p).value_or("");
       info.pool = readString(cfg, ob, "pool", p).value_or("");
-      if (info.pool != "train" && info.pool != "test")
-        cfg.problem(ob["pool"], p + ".pool", "value '" + info.pool + "' is not a pool; expected train or test");
+      try {
+        world::poolFromString(info.pool);
+      } catch (const InputError& e) {
+        cfg.problem(ob["pool"], p + ".pool", e.what());
+      }
       out.push_back(info);
     }
   }

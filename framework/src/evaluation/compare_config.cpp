@@ -8,6 +8,13 @@
 namespace fewgrasp::evaluation {
 namespace {
 
+// The dataset format's split names in one line, for messages.
+std::string splitList() {
+  std::string out;
+  for (const char* s : dataset::kSplits) out += std::string(out.empty() ? "" : ", ") + s;
+  return out;
+}
+
 using plugin::PluginKind;
 
 std::string available(const plugin::Registry& registry, PluginKind kind) {
@@ -84,7 +91,7 @@ CompareConfig loadCompareConfig(const std::filesystem::path& file, const plugin:
     const std::set<std::string> known(dataset::kSplits.begin(), dataset::kSplits.end());
     for (const auto& s : p.get<std::vector<std::string>>("splits")) {
       if (!known.count(s))
-        cfg.problem(cfg.root()["splits"], "splits", "unknown split '" + s + "'; expected one of train, test1, test2, noise");
+        cfg.problem(cfg.root()["splits"], "splits", "unknown split '" + s + "'; expected one of " + splitList());
       c.splits.push_back(s);
     }
   }

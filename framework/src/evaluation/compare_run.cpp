@@ -57,13 +57,6 @@ struct Method {
 
 }  // namespace
 
-std::string tableColumn(const std::string& split, dataset::Clutter clutter) {
-  if (split == "noise") return "Noise";
-  if (split == "train") return "Trained";
-  const std::string prefix = split == "test1" ? "TS1 " : split == "test2" ? "TS2 " : split + " ";
-  return prefix + dataset::toString(clutter);
-}
-
 std::vector<std::optional<PlanarGrasp>> assignBranches(const std::vector<DecodedGrasp>& grasps, int branches,
                                                        bool instance_aware) {
   std::vector<std::optional<PlanarGrasp>> out(branches);
@@ -193,6 +186,7 @@ ComparisonResult runComparison(const CompareConfig& config, const plugin::Regist
   }
 
   ComparisonResult result;
+  result.table = SuccessTable(tableColumns(config.splits));
 
   std::size_t total = 0;
   for (const std::string& split : config.splits) {
@@ -264,7 +258,7 @@ ComparisonResult runComparison(const CompareConfig& config, const plugin::Regist
           const std::vector<PlanarGrasp> all = everyGrasp(q);
           if (best && !all.empty())
             ce.any_object_correct = judgeBranch(best->pixel, all, {}, cell).correct();
-          result.table.at(ce.method, ce.shots, tableColumn(split, task.clutter)).add(ce.judgement.success());
+          result.table.at(ce.method, ce.shots, tableColumn(split, dataset::toString(task.clutter))).add(ce.judgement.success());
           if (qi == 0) {
             FigureRow row;
             row.label = ce.method + (r.shots > 0 ? " " + ce.shots : "");

@@ -20,7 +20,48 @@ std::vector<std::string> tableIColumns() {
   return {"TS1 N", "TS1 C", "TS1 D", "TS2 N", "TS2 C", "TS2 D", "Noise", "Trained"};
 }
 
-SuccessTable::SuccessTable(std::vector<std::string> columns) : columns_(std::move(columns)) {
+namespace {
+
+// Splits in column order with their column prefix; "" for a split with one column.
+struct SplitColumns {
+  const char* split;
+  const char* prefix;
+};
+constexpr SplitColumns kSplitColumns[] = {{"test1", "TS1"},       {"test2", "TS2"},         {"noise", ""},
+                                          {"train", ""},          {"test1_unseen", "U-TS1"}, {"test2_unseen", "U-TS2"},
+                                          {"val_unseen", "U-Val"}};
+
+const SplitColumns& splitColumns(const std::string& split) {
+  for (const auto& s : kSplitColumns)
+    if (split == s.split) return s;
+  std::string names;
+  for (const auto& s : kSplitColumns) names += std::string(names.empty() ? "" : ", ") + s.split;
+  throw InputError("split '" + split + "': no Table I column; expected one of " + names);
+}
+
+}  // namespace
+
+std::string tableColumn(const std::string& split, const std::string& clutter) {
+  const SplitColumns& s = splitColumns(split);
+  if (split == "noise") return "Noise";
+  if (split == "train") return "Trained";
+  return std::string(s.prefix) + " " + clutter;
+}
+
+std::vector<std::string> tableColumns(const std::vector<std::string>& splits) {
+  for (const auto& s : splits) splitColumns(s);  // throws for an unknown split
+  std::vector<std::string> out;
+  for (const auto& s : kSplitColumns) {
+    if (std::find(splits.begin(), splits.end(), s.split) == splits.end()) continue;
+    if (*s.prefix == '\0') out.push_back(tableColumn(s.split, "N"));
+    else
+      for (const char* c : {"N", "C", "D"}) out.push_back(tableColumn(s.split, c));
+  }
+  return out;
+}
+
+SuccessTable::SuccessTable(std::vector<std::string> columns, std::array<std::string, 2> row_headers)
+    : columns_(std::move(columns)), row_headers_(std::move(row_headers)) {
   if (columns_.empty()) throw UsageError("SuccessTable: no columns");
 }
 
@@ -41,7 +82,7 @@ Count SuccessTable::get(const std::string& method, const std::string& shots, con
 
 std::string SuccessTable::toMarkdown() const {
   std::ostringstream s;
-  s << "| Method | Shots |";
+  s << "| " << row_headers_[0] << " | " << row_headers_[1] << " |";
   for (const auto& c : columns_) s << " " << c << " |";
   s << "\n|---|---|";
   for (std::size_t i = 0; i < columns_.size(); ++i) s << "---|";

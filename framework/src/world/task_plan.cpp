@@ -93,6 +93,7 @@ WorldPlan WorldPlan::make(const WorldConfig& config) {
         p.points[b] = int(taskRng.integer(0, std::int64_t(w.catalogue->at(p.targets[b]).model->points.size()) - 1));
       p.clutter = s.clutter_cycle[std::size_t(t) % s.clutter_cycle.size()];
       p.noise = s.noise;
+      p.look_variation = s.look_variation;
       p.query_distractors = s.query_distractors;
       for (auto i : pool)
         if (i != p.targets[0] && i != p.targets[1]) p.distractor_pool.push_back(i);
@@ -224,6 +225,9 @@ RenderedTask renderTask(const WorldPlan& world, const TaskPlan& task, const Rend
     std::vector<std::size_t> poolIdx = fromSupport ? std::vector<std::size_t>(dsup.begin(), dsup.end()) : task.distractor_pool;
     for (auto i : poolIdx) req.distractor_pool.push_back(cat.at(i).model);
     Rng rng(ep.seed);
+    // A training example of varied look is drawn from a stream of its own, so the scenes of
+    // a split without look variation are the same as before it existed.
+    const bool noisy = task.noise || (task.look_variation > 0 && Rng(ep.seed).fork(78).bernoulli(task.look_variation));
     bool ok = false;
     for (int attempt = 0; attempt < 25 && !ok; ++attempt) {
       Arrangement a = arrange(req, world.config.arrangement, renderer.camera(), rng);
@@ -235,11 +239,11 @@ RenderedTask renderTask(const WorldPlan& world, const TaskPlan& task, const Rend
       ex.id = ep.id;
       ex.role = ep.role;
       ex.clutter = task.clutter;
-      ex.noise = task.noise;
+      ex.noise = noisy;
       ex.scene = std::move(a.scene);
       ex.scene.table.pattern_seed = std::uint32_t(rng.next());
       Rng noiseRng = rng.fork(77);
-      ex.render = task.noise ? renderer.render(ex.scene, world.config.noise, noiseRng) : renderer.render(ex.scene);
+      ex.render = noisy ? renderer.render(ex.scene, world.config.noise, noiseRng) : renderer.render(ex.scene);
       // A distractor buried under others would be labelled without a single visible pixel:
       // take such objects off the table and draw the scene again.
         bool removed = false;
@@ -251,7 +255,7 @@ RenderedTask renderTask(const WorldPlan& world, const TaskPlan& task, const Rend
       }
       if (removed) {
         Rng again = rng.fork(77);
-        ex.render = task.noise ? renderer.render(ex.scene, world.config.noise, again) : renderer.render(ex.scene);
+        ex.render = noisy ? renderer.render(ex.scene, world.config.noise, again) : renderer.render(ex.scene);
       }
       ex.objects = labelScene(ex.scene, ex.render, renderer.camera(), ids, task.points);
       const std::string problem = targetProblem(ex, world.config.min_target_visible);

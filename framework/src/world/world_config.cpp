@@ -12,9 +12,30 @@ namespace fewgrasp::world {
 using plugin::ParamSchema;
 using plugin::Params;
 
+const std::vector<std::string>& splitNames() {
+  static const std::vector<std::string> names = {"train", "test1", "test2", "noise", "val_unseen", "test1_unseen",
+                                                 "test2_unseen"};
+  return names;
+}
+
+Pool splitPool(const std::string& split) {
+  if (split == "train") return Pool::Train;
+  if (split == "test1" || split == "test2" || split == "noise") return Pool::Test;
+  if (split == "val_unseen") return Pool::UnseenValidation;
+  if (split == "test1_unseen" || split == "test2_unseen") return Pool::UnseenTest;
+  std::string names;
+  for (const auto& n : splitNames()) names += (names.empty() ? "" : ", ") + n;
+  throw InputError("split '" + split + "': unknown; expected one of " + names);
+}
+
 namespace {
 
-const std::vector<std::string> kSplitNames = {"train", "test1", "test2", "noise"};
+// The split names in one line, for messages.
+std::string splitList() {
+  std::string out;
+  for (const auto& n : splitNames()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
 
 ParamSchema cameraSchema() {
   ParamSchema s;
@@ -33,7 +54,10 @@ ParamSchema catalogueSchema() {
   ParamSchema s;
   s.integer("train_objects", 122, "objects only training tasks use").range(2, 100000);
   s.integer("test_objects", 47, "novel objects only test tasks use").range(2, 100000);
-  s.texts("families", std::vector<std::string>{}, "families to draw from; empty = all").oneOf(familyNames());
+  s.texts("families", std::vector<std::string>{}, "seen families to draw from; empty = all").oneOf(familyNames());
+  s.integer("assembly_objects", 60, "procedural part assemblies added to the train pool").range(0, 100000);
+  s.integer("unseen_validation_objects", 16, "objects of the held-out validation families").range(0, 100000);
+  s.integer("unseen_test_objects", 48, "objects of the held-out test families").range(0, 100000);
   return s;
 }
 
@@ -69,7 +93,8 @@ ParamSchema noiseSchema() {
 
 ParamSchema splitSchema() {
   ParamSchema s;
-  s.text("pool", std::nullopt, "which objects the split's tasks use").oneOf({"train", "test"});
+  s.text("pool", std::nullopt, "which objects the split's tasks use")
+      .oneOf({"train", "test", "unseen_validation", "unseen_test"});
   s.integer("tasks", std::nullopt, "number of tasks").range(1, 100000);
   s.texts("clutter", std::vector<std::string>{"N", "C", "D"}, "clutter levels dealt to tasks in turn")
       .oneOf({"N", "C", "D"});
@@ -79,6 +104,8 @@ ParamSchema splitSchema() {
   s.flag("noise", false, "render the split's scenes with environmental noise");
   s.text("query_distractors", "any", "distractors of query scenes: any of the pool, or only d_sup")
       .oneOf({"any", "from_support"});
+  s.number("look_variation", 0.0, "share of examples rendered with the noise options (training: many looks)")
+      .range(0, 1);
   return s;
 }
 
@@ -110,10 +137,13 @@ WorldConfig WorldConfig::paperDefaults() {
   c.noise.lighting = 0.4;
   c.noise.background_change = true;
   const std::vector<Clutter> ncd = {Clutter::NonCluttered, Clutter::Cluttered, Clutter::Dense};
-  c.splits.push_back({"train", Pool::Train, 90, ncd, 5, 2, 39, false, QueryDistractors::Any});
+  c.splits.push_back({"train", Pool::Train, 150, ncd, 5, 2, 39, false, QueryDistractors::Any, 0.5});
   c.splits.push_back({"test1", Pool::Test, 30, ncd, 5, 6, 0, false, QueryDistractors::Any});
   c.splits.push_back({"test2", Pool::Test, 30, ncd, 5, 6, 0, false, QueryDistractors::FromSupport});
   c.splits.push_back({"noise", Pool::Test, 3, ncd, 5, 6, 0, true, QueryDistractors::Any});
+  c.splits.push_back({"val_unseen", Pool::UnseenValidation, 24, ncd, 5, 6, 0, false, QueryDistractors::Any});
+  c.splits.push_back({"test1_unseen", Pool::UnseenTest, 30, ncd, 5, 6, 0, false, QueryDistractors::Any});
+  c.splits.push_back({"test2_unseen", Pool::UnseenTest, 30, ncd, 5, 6, 0, false, QueryDistractors::FromSupport});
   return c;
 }
 
@@ -146,10 +176,10 @@ WorldConfig WorldConfig::read(YamlConfig& cfg) {
   std::vector<std::pair<std::string, Params>> splits;
   const YAML::Node sn = root["splits"];
   if (!sn || !sn.IsMap() || sn.size() == 0) {
-    cfg.problem(sn ? sn : root, "splits", "expected a map of splits (train, test1, test2, noise)");
+    cfg.problem(sn ? sn : root, "splits", "expected a map of splits (" + splitList() + ")");
   } else {
-    cfg.checkKeys(sn, "splits", kSplitNames);
-    for (const auto& name : kSplitNames)
+    cfg.checkKeys(sn, "splits", splitNames());
+    for (const auto& name : splitNames())
       if (sn[name]) splits.emplace_back(name, cfg.readParams(splitSchema(), sn[name], "splits." + name));
   }
   cfg.throwIfProblems();
@@ -170,6 +200,13 @@ WorldConfig WorldConfig::read(YamlConfig& cfg) {
   c.catalogue.train_objects = cat.get<int>("train_objects");
   c.catalogue.test_objects = cat.get<int>("test_objects");
   c.catalogue.families = cat.get<std::vector<std::string>>("families");
+  c.catalogue.assembly_objects = cat.get<int>("assembly_objects");
+  c.catalogue.unseen_validation_objects = cat.get<int>("unseen_validation_objects");
+  c.catalogue.unseen_test_objects = cat.get<int>("unseen_test_objects");
+  for (const auto& f : c.catalogue.families)
+    if (family(f).group != FamilyGroup::Seen)
+      cfg.problem(root["catalogue"]["families"], "catalogue.families",
+                  "value '" + f + "' is a held-out or assembly family; expected a seen family");
   c.arrangement.distractors_n = pair(sc, "distractors_n", cfg, root["scenes"], "scenes");
   c.arrangement.distractors_c = pair(sc, "distractors_c", cfg, root["scenes"], "scenes");
   c.arrangement.distractors_d = pair(sc, "distractors_d", cfg, root["scenes"], "scenes");
@@ -190,7 +227,7 @@ WorldConfig WorldConfig::read(YamlConfig& cfg) {
   for (const auto& [name, p] : splits) {
     SplitConfig s;
     s.name = name;
-    s.pool = p.get<std::string>("pool") == "train" ? Pool::Train : Pool::Test;
+    s.pool = poolFromString(p.get<std::string>("pool"));
     s.tasks = p.get<int>("tasks");
     for (const auto& t : p.get<std::vector<std::string>>("clutter")) {
       Clutter cl;
@@ -203,6 +240,7 @@ WorldConfig WorldConfig::read(YamlConfig& cfg) {
     s.noise = p.get<bool>("noise");
     s.query_distractors = p.get<std::string>("query_distractors") == "any" ? QueryDistractors::Any
                                                                            : QueryDistractors::FromSupport;
+    s.look_variation = p.get<double>("look_variation");
     const std::string key = "splits." + name;
     const YAML::Node node = sn[name];
     if (s.clutter_cycle.empty()) cfg.problem(node["clutter"], key + ".clutter", "empty list; expected at least one of N, C, D");
@@ -212,10 +250,11 @@ WorldConfig WorldConfig::read(YamlConfig& cfg) {
                                                          "; expected support <= training (support = first training examples)");
     if (s.training == 0 && s.support < 1)
       cfg.problem(node["support"], key + ".support", "value 0; expected at least 1 support example for a task without training examples");
-    if (s.pool == Pool::Train && name != "train")
-      cfg.problem(node["pool"], key + ".pool", "value 'train' for a test split; expected 'test' (test objects must be novel)");
-    if (name == "train" && s.pool != Pool::Train)
-      cfg.problem(node["pool"], key + ".pool", "value 'test' for the train split; expected 'train'");
+    if (s.pool != splitPool(name))
+      cfg.problem(node["pool"], key + ".pool",
+                  "value '" + toString(s.pool) + "' for the " + name + " split; expected '" + toString(splitPool(name)) +
+                      "' (" + (s.pool == Pool::Train ? "test objects must be novel"
+                                                     : "each split draws from its own pool") + ")");
     c.splits.push_back(s);
   }
   cfg.throwIfProblems();
@@ -227,13 +266,17 @@ void WorldConfig::validate() const {
   catalogue.validate();
   arrangement.validate();
   noise.validate();
-  if (splits.empty()) throw InputError("splits: none; expected at least one of train, test1, test2, noise");
+  if (splits.empty()) throw InputError("splits: none; expected at least one of " + splitList());
   if (!(png_compression >= 0 && png_compression <= 9))
     throw InputError("output.png_compression = " + std::to_string(png_compression) + "; expected 0..9");
   for (const auto& s : splits) {
     bool known = false;
-    for (const auto& n : kSplitNames) known = known || n == s.name;
-    if (!known) throw InputError("splits." + s.name + ": unknown split; expected one of train, test1, test2, noise");
+    for (const auto& n : splitNames()) known = known || n == s.name;
+    if (!known) throw InputError("splits." + s.name + ": unknown split; expected one of " + splitList());
+    if (s.pool != splitPool(s.name))
+      throw InputError("splits." + s.name + ".pool = " + toString(s.pool) + "; expected " + toString(splitPool(s.name)));
+    if (!(s.look_variation >= 0 && s.look_variation <= 1))
+      throw InputError("splits." + s.name + ".look_variation = " + std::to_string(s.look_variation) + "; expected 0..1");
     if (s.tasks < 1) throw InputError("splits." + s.name + ".tasks = " + std::to_string(s.tasks) + "; expected at least 1");
     if (s.clutter_cycle.empty()) throw InputError("splits." + s.name + ".clutter: empty; expected N, C or D");
   }
@@ -257,7 +300,9 @@ std::string WorldConfig::toYaml() const {
   o << buf << "catalogue:\n  train_objects: " << catalogue.train_objects << "\n  test_objects: " << catalogue.test_objects
     << "\n  families: [";
   for (std::size_t i = 0; i < catalogue.families.size(); ++i) o << (i ? ", " : "") << catalogue.families[i];
-  o << "]\nscenes:\n";
+  o << "]\n  assembly_objects: " << catalogue.assembly_objects
+    << "\n  unseen_validation_objects: " << catalogue.unseen_validation_objects
+    << "\n  unseen_test_objects: " << catalogue.unseen_test_objects << "\nscenes:\n";
   const auto& a = arrangement;
   std::snprintf(buf, sizeof buf,
                 "  distractors_n: [%d, %d]\n  distractors_c: [%d, %d]\n  distractors_d: [%d, %d]\n"
@@ -279,6 +324,10 @@ std::string WorldConfig::toYaml() const {
     o << "]\n    support: " << s.support << "\n    query: " << s.query << "\n    training: " << s.training
       << "\n    noise: " << (s.noise ? "true" : "false") << "\n    query_distractors: "
       << (s.query_distractors == QueryDistractors::Any ? "any" : "from_support") << "\n";
+    if (s.look_variation > 0) {
+      std::snprintf(buf, sizeof buf, "    look_variation: %.6g\n", s.look_variation);
+      o << buf;
+    }
   }
   o << "output:\n  png_compression: " << png_compression << "\n";
   return o.str();

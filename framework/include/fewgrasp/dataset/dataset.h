@@ -32,8 +32,10 @@ namespace fewgrasp::dataset {
 /// The format version this code reads and writes (dataset.yaml: format_version).
 inline constexpr int kFormatVersion = 1;
 
-/// The split names in their canonical order.
-inline const std::array<const char*, 4> kSplits = {"train", "test1", "test2", "noise"};
+/// The split names in their canonical order: the seen families' train, test1, test2, noise,
+/// then the held-out families' val_unseen, test1_unseen, test2_unseen (docs/dataset-format.md).
+inline const std::array<const char*, 7> kSplits = {"train", "test1", "test2", "noise",
+                                                   "val_unseen", "test1_unseen", "test2_unseen"};
 
 /// How crowded a scene is (paper §IV-A): NonCluttered (N), Cluttered (C), Dense (D).
 /// toString / parseClutter come with it (fewgrasp/world/clutter.h).

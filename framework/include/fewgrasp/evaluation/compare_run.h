@@ -36,9 +36,6 @@ struct ComparedExample {
   double predict_ms = 0;
 };
 
-/// The Table I column of a split and clutter: "TS1 N", ..., "Noise", "Trained".
-std::string tableColumn(const std::string& split, dataset::Clutter clutter);
-
 /// Branch predictions from decoded grasps, by the protocol above.
 std::vector<std::optional<PlanarGrasp>> assignBranches(const std::vector<DecodedGrasp>& grasps, int branches,
                                                        bool instance_aware);

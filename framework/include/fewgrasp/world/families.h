@@ -9,19 +9,34 @@
 
 namespace fewgrasp::world {
 
+/// Which pools may hold a family's objects. "Novel" must mean novel shapes: the held-out
+/// families are never in a training task, and the validation families (used to choose
+/// models and settings) are not the test families either.
+enum class FamilyGroup {
+  Seen,              ///< the paper's household families: training and test pools (new instances)
+  Assembly,          ///< procedural part assemblies with a random designated part: training only
+  HeldOutValidation, ///< shapes no training family has: unseen-family validation only
+  HeldOutTest,       ///< shapes no training family has: unseen-family test sets only
+};
+/// "seen", "assembly", "held_out_validation", "held_out_test".
+std::string toString(FamilyGroup group);
+
 /// One family: its name, what makes it hard, and a builder for random instances.
 struct Family {
   std::string name;
   std::string difficulty;  ///< one line, e.g. "heavy head: a grasp at the tail slips"
   /// A random instance with the given id; the same Rng state gives the same object.
   ObjectModel (*build)(const std::string& id, Rng& rng);
+  FamilyGroup group = FamilyGroup::Seen;
 };
 
-/// Every family, in a fixed order.
+/// Every family of every group, in a fixed order (seen first).
 const std::vector<Family>& families();
 /// The family of a name; throws InputError listing the names if unknown.
 const Family& family(const std::string& name);
-/// Names of every family, in order.
+/// Names of the seen families (the 14 of the training and test pools), in order.
 std::vector<std::string> familyNames();
+/// Names of the families of one group, in order.
+std::vector<std::string> familyNames(FamilyGroup group);
 
 }  // namespace fewgrasp::world

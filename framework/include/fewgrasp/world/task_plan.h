@@ -35,6 +35,8 @@ struct TaskPlan {
   std::array<int, 2> points{};         ///< designated point of each
   Clutter clutter = Clutter::NonCluttered;
   bool noise = false;
+  /// Share of examples rendered with the noise options (SplitConfig::look_variation).
+  double look_variation = 0;
   QueryDistractors query_distractors = QueryDistractors::Any;
   /// Catalogue indices the task's scenes draw distractors from (the pool minus targets).
   std::vector<std::size_t> distractor_pool;

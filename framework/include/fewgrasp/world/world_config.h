@@ -26,9 +26,17 @@ enum class QueryDistractors {
   FromSupport,  ///< only objects seen in the support scenes, d_sup (Test Set 2)
 };
 
+/// Every split a world may have, in generation order: train, test1, test2, noise (the paper's
+/// Table I on seen families), then val_unseen, test1_unseen, test2_unseen (held-out families).
+const std::vector<std::string>& splitNames();
+/// The only pool a split may draw from: train for train, test for test1 / test2 / noise,
+/// unseen_validation for val_unseen, unseen_test for test1_unseen / test2_unseen. Throws
+/// InputError naming the split names for an unknown split.
+Pool splitPool(const std::string& split);
+
 /// One split of tasks.
 struct SplitConfig {
-  std::string name;                 ///< "train", "test1", "test2", "noise"
+  std::string name;                 ///< one of splitNames()
   Pool pool = Pool::Train;
   int tasks = 0;
   std::vector<Clutter> clutter_cycle;  ///< task i gets clutter_cycle[i % size]
@@ -37,6 +45,10 @@ struct SplitConfig {
   int training = 0;                 ///< train only: meta-training examples per task
   bool noise = false;
   QueryDistractors query_distractors = QueryDistractors::Any;
+  /// Share of the examples rendered with the `noise` options (lighting, shadows, depth noise
+  /// and holes, another table), drawn per example: training that sees many looks does not
+  /// learn one renderer's. 0 for the test splits, whose look is part of their definition.
+  double look_variation = 0;
   int examples() const { return training > 0 ? training + query : support + query; }
 };
 
@@ -52,8 +64,11 @@ struct WorldConfig {
   std::vector<SplitConfig> splits;
   int png_compression = 1;          ///< zlib level 0..9 for written PNGs
 
-  /// The paper's layout: train 90 x (39 + 2), test1 / test2 30 x (5 + 6) with 10 N / 10 C /
-  /// 10 D, noise 3 x (5 + 6); 122 train and 47 test objects.
+  /// The paper's layout: train 150 x (39 + 2) (half of the examples with varied looks),
+  /// test1 / test2 30 x (5 + 6) with 10 N / 10 C / 10 D, noise 3 x (5 + 6); 122 train and 47
+  /// test objects of the seen families plus 60 assemblies for training; and the unseen-family
+  /// splits val_unseen 24 x (5 + 6), test1_unseen / test2_unseen 30 x (5 + 6) of 16 and 48
+  /// objects of held-out families.
   static WorldConfig paperDefaults();
   /// Reads a YAML file; every problem (file:line, key, value, expectation) in one error.
   static WorldConfig load(const std::filesystem::path& file);
