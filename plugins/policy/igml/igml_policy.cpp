@@ -1,6 +1,7 @@
 #include "igml_policy.h"
 
 #include <spdlog/spdlog.h>
+#include <opencv2/imgproc.hpp>
 #include <torch/autograd.h>
 
 #include "fewgrasp/core/error.h"
@@ -42,6 +43,12 @@ plugin::ParamSchema IgmlPolicy::schema(Variant variant) {
            "backbone features and those of the support's target cells (all eight turned and mirrored views), c_top the "
            "best c in the view (the views' mean is then divided by its largest mean weight); 0: off, as the paper")
       .range(0, 1000);
+  s.number("part_contrast", 0.0,
+           "point-level matching: also weight each cell by sigmoid(part_contrast * (c - c_other)), c_other the best "
+           "cosine to the support target's other parts (its mask two or more cells from the demonstrated point), so "
+           "the demonstrated part wins over the rest of the object; 0: off (needs appearance_gamma > 0 and masks in "
+           "the support set)")
+      .range(0, 1000);
   s.integer("threads", 1, "torch threads").range(1, 64);
   s.integer("init_seed", 0, "seed of the initial weights when no checkpoint is given").atLeast(0);
   return s;
@@ -64,6 +71,7 @@ IgmlPolicy::IgmlPolicy(const plugin::Params& p, Variant variant) : variant_(vari
   dihedral_ = p.get<std::string>("test_time_augmentation") == "dihedral";
   dihedral_support_ = p.get<std::string>("support_augmentation") == "dihedral";
   appearance_gamma_ = p.get<double>("appearance_gamma");
+  part_contrast_ = p.get<double>("part_contrast");
   learning::setTorchThreads(p.get<int>("threads"));
   learning::seedTorch(std::uint64_t(p.get<std::int64_t>("init_seed")));
   theta_ = net_->initialWeights();
@@ -113,6 +121,24 @@ std::pair<torch::Tensor, torch::Tensor> IgmlPolicy::supportTensors(const Support
   return {learning::imagesToBatch(images, input_), torch::stack(labels)};
 }
 
+torch::Tensor IgmlPolicy::supportMasks(const SupportSet& support, std::int64_t h, std::int64_t w) const {
+  const int nb = net_->config().branches;
+  torch::Tensor masks = torch::zeros({std::int64_t(support.examples.size()), nb, h, w});
+  for (std::size_t i = 0; i < support.examples.size(); ++i) {
+    const SupportExample& ex = support.examples[i];
+    for (int b = 0; b < nb && b < int(ex.targets.size()); ++b) {
+      if (!ex.targets[b] || ex.targets[b]->mask.empty()) continue;
+      cv::Mat on, cells;
+      cv::compare(ex.targets[b]->mask, 0, on, cv::CMP_NE);  // 255 on the object
+      cv::resize(on, cells, cv::Size(int(w), int(h)), 0, 0, cv::INTER_AREA);
+      for (int v = 0; v < int(h); ++v)
+        for (int u = 0; u < int(w); ++u)
+          if (cells.at<std::uint8_t>(v, u) >= 128) masks[std::int64_t(i)][b][v][u] = 1.0f;
+    }
+  }
+  return masks;
+}
+
 PrimitiveChannels IgmlPolicy::primitiveChannels() const {
   return {net_->config().branches, labels_.layout.orientations, labels_.layout.widths};
 }
@@ -120,15 +146,44 @@ PrimitiveChannels IgmlPolicy::primitiveChannels() const {
 void IgmlPolicy::adapt(const SupportSet& support) {
   const auto [x, y] = supportTensors(support);
   torch::Tensor views_x, views_y;  // the eight turned and mirrored views, where needed
-  if (dihedral_support_ || appearance_gamma_ > 0) std::tie(views_x, views_y) = dihedralViews(x, y, primitiveChannels());
+  torch::Tensor views_masks;       // the targets' masks in those views (part contrast only)
+  const PrimitiveChannels layout = primitiveChannels();
+  const bool parts = appearance_gamma_ > 0 && part_contrast_ > 0;
+  if (parts) {
+    // The masks travel through the views as one more width channel per branch, which the
+    // views turn with the image and leave otherwise as they are.
+    const std::int64_t per = layout.orientations + layout.widths, nb = layout.branches;
+    const torch::Tensor masks = supportMasks(support, y.size(2), y.size(3));
+    std::vector<torch::Tensor> packed;
+    for (std::int64_t b = 0; b < nb; ++b) {
+      packed.push_back(y.narrow(1, b * per, per));
+      packed.push_back(masks.narrow(1, b, 1));
+    }
+    PrimitiveChannels with_mask = layout;
+    with_mask.widths += 1;
+    torch::Tensor views_packed;
+    std::tie(views_x, views_packed) = dihedralViews(x, torch::cat(packed, 1), with_mask);
+    std::vector<torch::Tensor> labels, mask_views;
+    for (std::int64_t b = 0; b < nb; ++b) {
+      labels.push_back(views_packed.narrow(1, b * (per + 1), per));
+      mask_views.push_back(views_packed.narrow(1, b * (per + 1) + per, 1));
+    }
+    views_y = torch::cat(labels, 1);
+    views_masks = torch::cat(mask_views, 1);
+  } else if (dihedral_support_ || appearance_gamma_ > 0) {
+    std::tie(views_x, views_y) = dihedralViews(x, y, layout);
+  }
   phi_ = igml::adapt(*net_, theta_, dihedral_support_ ? views_x : x, dihedral_support_ ? views_y : y, inner_,
                      /*create_graph=*/false, rates_)
              .weights;
   adapted_ = true;
   exemplars_.clear();
+  other_parts_.clear();
   if (appearance_gamma_ > 0) {
     // Every view, so that a turned or mirrored query object still finds its match.
-    exemplars_ = targetExemplars(features(views_x), views_y, primitiveChannels());
+    const torch::Tensor f = features(views_x);
+    exemplars_ = targetExemplars(f, views_y, layout);
+    if (parts) other_parts_ = otherPartExemplars(f, views_y, views_masks, layout);
   }
 }
 
@@ -145,6 +200,7 @@ torch::Tensor IgmlPolicy::features(const torch::Tensor& x) const {
 void IgmlPolicy::reset() {
   phi_.clear();
   exemplars_.clear();
+  other_parts_.clear();
   adapted_ = false;
 }
 
@@ -166,7 +222,8 @@ GraspMaps IgmlPolicy::predict(const RgbdImage& image) {
     const torch::Tensor f = features(in);
     const torch::Tensor prob = torch::sigmoid(net_->head(f, phi_));
     const auto v = prob.size(0), h = prob.size(2), w = prob.size(3);
-    const torch::Tensor weights = appearanceWeights(f, exemplars_, appearance_gamma_).unsqueeze(2);  // [V, nb, 1, h, w]
+    const torch::Tensor weights =
+        appearanceWeights(f, exemplars_, {appearance_gamma_, part_contrast_}, other_parts_).unsqueeze(2);  // [V, nb, 1, h, w]
     const torch::Tensor weighted = (prob.view({v, nb, per, h, w}) * weights).view(prob.sizes());
     return torch::cat({weighted, weights.expand({v, nb, per, h, w}).reshape({v, nb * per, h, w})}, 1);
   };

@@ -46,6 +46,9 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   bool adapted() const { return adapted_; }
   /// Support images and labels for adaptation, as the trainer and adapt() build them.
   std::pair<torch::Tensor, torch::Tensor> supportTensors(const SupportSet& support) const;
+  /// [N, branches, h, w]: 1 where a label cell lies on the branch's target (its demonstrated
+  /// mask covers at least half of the cell), 0 elsewhere and where no mask was given.
+  torch::Tensor supportMasks(const SupportSet& support, std::int64_t h, std::int64_t w) const;
   /// The metadata every checkpoint of this policy carries (network signature, variant).
   std::map<std::string, std::string> checkpointSignature() const;
   /// Loads weights (and learned rates) from a checkpoint; InputError on any mismatch.
@@ -70,7 +73,9 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   bool dihedral_support_ = false;  ///< support_augmentation: dihedral
   bool adapted_ = false;
   double appearance_gamma_ = 0;         ///< appearance_gamma; 0 = off
+  double part_contrast_ = 0;            ///< part_contrast; 0 = object-level matching only
   std::vector<torch::Tensor> exemplars_;  ///< per branch [K, C], set by adapt() when appearance_gamma > 0
+  std::vector<torch::Tensor> other_parts_;  ///< per branch [K, C]: the target's cells away from the point
 };
 
 /// Registered as igml_p.

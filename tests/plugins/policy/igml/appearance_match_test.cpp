@@ -55,6 +55,39 @@ TEST(AppearanceMatch, WeightIsTheBestMatchNotTheMean) {
   EXPECT_TRUE(torch::all(appearanceWeights(q, e, 0.0) == 1.0).item<bool>());
 }
 
+TEST(AppearanceMatch, OtherPartsAreTheTargetsMaskCellsTwoOrMoreCellsFromThePoint) {
+  torch::Tensor f = torch::rand({1, 3, 6, 6}) + 0.1;
+  torch::Tensor y = torch::zeros({1, 18, 6, 6});
+  y[0][1][2][2] = 1.0;  // o1's target cell at (2, 2)
+  torch::Tensor masks = torch::zeros({1, 2, 6, 6});
+  masks[0][0].narrow(0, 1, 4).narrow(1, 1, 5).fill_(1.0);  // o1 covers rows 1-4, columns 1-5
+  const auto other = otherPartExemplars(f, y, masks, kLayout);
+  ASSERT_EQ(other.size(), 2u);
+  // 20 mask cells, of which rows 1-4 x columns 1-4 (the 5 x 5 around (2, 2)) are near: 4 left.
+  EXPECT_EQ(other[0].size(0), 4);
+  EXPECT_EQ(other[1].size(0), 0) << "o2 has no mask";
+  EXPECT_THROW(otherPartExemplars(f, y, masks.narrow(1, 0, 1), kLayout), UsageError);
+}
+
+TEST(AppearanceMatch, PartContrastPrefersTheDemonstratedPartOverTheObjectsOtherParts) {
+  // Two cells equally close to the demonstrated part's feature (cos 0.8); the second is also
+  // close to another part of the object (cos 0.99), so part contrast ranks the first higher.
+  const float s = std::sqrt(1.0f - 0.64f);
+  torch::Tensor q = torch::zeros({1, 3, 1, 2});
+  q[0][0][0][0] = 0.8f;
+  q[0][1][0][0] = s;
+  q[0][0][0][1] = 0.8f;
+  q[0][2][0][1] = s;
+  const std::vector<torch::Tensor> e{torch::tensor({{1.0f, 0.0f, 0.0f}})};
+  const std::vector<torch::Tensor> other{torch::tensor({{0.7f, 0.0f, 0.71414f}})};
+  const torch::Tensor plain = appearanceWeights(q, e, AppearanceMatching{8.0, 0.0}, other);
+  EXPECT_NEAR(plain[0][0][0][0].item<float>(), plain[0][0][0][1].item<float>(), 1e-6) << "no contrast: a tie";
+  const torch::Tensor w = appearanceWeights(q, e, AppearanceMatching{8.0, 20.0}, other);
+  EXPECT_NEAR(w[0][0][0][0].item<float>(), 1.0f, 1e-6) << "the best cell still weighs 1";
+  EXPECT_LT(w[0][0][0][1].item<float>(), 0.5f * w[0][0][0][0].item<float>());
+  EXPECT_THROW(appearanceWeights(q, e, AppearanceMatching{8.0, 20.0}, {other[0], other[0]}), UsageError);
+}
+
 TEST(AppearanceMatch, EachImagesBestMatchingCellWeighsOne) {
   // Two query images: the first has a cell along the exemplar (cos 1), the second's best cell
   // is at 60 degrees (cos 0.5) and its other cell orthogonal (cos 0).
