@@ -1,6 +1,8 @@
 // Each failure cause of the grasp outcome model, in a scene built so that it is the cause.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/execution/grasp_outcome.h"
 #include "test_objects.h"
@@ -96,6 +98,25 @@ TEST(GraspOutcome, ClosingOnEmptyTableMisses) {
   // Above the block's top the fingers close on air too.
   EXPECT_EQ(evaluateGrasp(oneBlock(), GripperModel{}, grasp(0.45, 0, 0.03, kAcrossX, 0.045)).status,
             GraspStatus::Missed);
+}
+
+TEST(GraspOutcome, ClosingOnASliverThinnerThanTheScanStepMisses) {
+  // Tips just under the top of a dome: the material there is a disc of well under a scan step
+  // (0.5 mm) at the grasp centre, which the closing scans from the finger sides step over.
+  // Both scans finding nothing once indexed a part of "no object" (a crash on an assembly).
+  world::ObjectModel m{"dome", "dome", {}, {}};
+  world::Part dome = prism("dome", {}, 0.03);
+  for (int i = 0; i < 24; ++i)
+    dome.outline.emplace_back(0.02 * std::cos(2 * M_PI * i / 24), 0.02 * std::sin(2 * M_PI * i / 24));
+  dome.profile.kind = world::ProfileKind::Dome;
+  m.parts.push_back(dome);
+  m.points.push_back(point("dome", {0, 0}, 0.034));
+  m.validate();
+  world::Scene s;
+  s.add(std::make_shared<const world::ObjectModel>(m), {0.45, 0.0, 0.0, 0.0});
+  const auto o = evaluateGrasp(s, GripperModel{}, grasp(0.45, 0, 0.03 * (1 - 1e-5), kAcrossX, 0.0403));
+  EXPECT_EQ(o.status, GraspStatus::Missed) << o.reason;
+  EXPECT_NE(o.reason.find("sliver"), std::string::npos) << o.reason;
 }
 
 TEST(GraspOutcome, ClosingOnTwoTouchingObjectsIsReported) {

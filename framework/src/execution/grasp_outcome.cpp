@@ -159,6 +159,16 @@ GraspOutcome evaluateGrasp(const world::Scene& scene, const GripperModel& g, con
   }
   const LineHit a = firstMaterial(scene, c, d, z, -w / 2, w / 2);
   const LineHit b = firstMaterial(scene, c, d, z, w / 2, -w / 2);
+  if (a.object < 0 || b.object < 0) {
+    // The scan from the centre met material that the closing scans, on their own grid, do
+    // not: a sliver thinner than the scan step at tip height (the top of a dome). Nothing
+    // there for the pads to hold.
+    out.status = GraspStatus::Missed;
+    out.object = target.object;
+    out.reason = fmt::format("the fingers closed on a sliver of {} thinner than {:.1f} mm at tip height {:.0f} mm",
+                             idOf(target.object), mm(kStep), mm(z));
+    return out;
+  }
   if (a.object != b.object) {
     out.status = GraspStatus::TwoObjects;
     out.object = target.object;
