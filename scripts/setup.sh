@@ -16,6 +16,7 @@ PACKAGES=(
   liburdfdom-dev liburdfdom-headers-dev
   libyaml-cpp-dev
   libtorch-dev libopenblas0-pthread libjemalloc-dev
+  libgloo-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libspdlog-dev libfmt-dev
 )

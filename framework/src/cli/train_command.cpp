@@ -6,11 +6,13 @@
 //     training: { dataset: ../../build/datasets/default, steps: 3000 }
 //
 // The CLI never links torch: the policy plugin does the training behind the interface.
+#include <cstdlib>
 #include <iostream>
 
 #include <spdlog/spdlog.h>
 
 #include "command.h"
+#include "local_workers.h"
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/progress.h"
@@ -28,9 +30,22 @@ struct TrainOptions {
   int threads = 1;
   std::size_t max_steps = 0;
   bool check_only = false;
+  int nproc = 1;
+  double dist_timeout_s = 300;
 };
 
+/// RANK of this process when it is a worker of a multi-process run, else 0.
+int workerRank() {
+  const char* rank = std::getenv("RANK");
+  return rank && *rank ? std::atoi(rank) : 0;
+}
+
 void runTrain(const TrainOptions& o) {
+  if (o.nproc > 1 && std::getenv("WORLD_SIZE"))
+    throw InputError("--nproc " + std::to_string(o.nproc) + " with WORLD_SIZE = " + std::getenv("WORLD_SIZE") +
+                     " already set: this process is a worker of a launched run; start it without --nproc");
+  // Workers other than rank 0 say only what goes wrong: rank 0 reports for the run.
+  if (workerRank() > 0 && spdlog::get_level() < spdlog::level::warn) spdlog::set_level(spdlog::level::warn);
   YamlConfig cfg = YamlConfig::load(o.config);
   const YAML::Node& root = cfg.root();
   if (!root.IsMap()) {
@@ -82,11 +97,20 @@ void runTrain(const TrainOptions& o) {
   request.threads = o.threads;
   request.resume = o.resume;
   request.max_steps = o.max_steps;
+  request.distributed_timeout_s = o.dist_timeout_s;
   if (o.check_only) {
     std::cout << o.config << ": valid training configuration for '" << name << "'\n";
     return;
   }
+  if (o.nproc > 1) {
+    // Checked once here, then the same command line runs as each worker.
+    instance.reset();
+    if (const int rc = runLocalWorkers(o.nproc, withoutOption(ownCommandLine(), "--nproc")); rc != 0)
+      throw std::runtime_error("training with " + std::to_string(o.nproc) + " workers failed (the first failure is above)");
+    return;
+  }
   const TrainingSummary s = trainable->train(request);
+  if (workerRank() > 0) return;
   std::cout << "trained '" << name << "' in " << formatDuration(s.seconds) << ": " << s.message << "\n"
             << "checkpoint: " << s.final_checkpoint.string() << "\n"
             << "loss curve: " << s.loss_csv.string() << ", " << s.loss_png.string() << "\n";
@@ -106,6 +130,14 @@ void addTrainCommand(CLI::App& app, const GlobalOptions&) {
   cmd->add_option("--threads", o->threads, "Torch threads (1 while other heavy jobs run)")->check(CLI::Range(1, 64));
   cmd->add_option("--max-steps", o->max_steps, "Stop after this many steps in this run (smoke tests); 0 = as configured");
   cmd->add_flag("--check", o->check_only, "Validate the file and exit");
+  cmd->add_option("--nproc", o->nproc,
+                  "Start this many local worker processes (data-parallel: each takes a share of every meta-batch's "
+                  "tasks; rank 0 writes). Other launchers (torchrun, Slurm, mpirun) set RANK, WORLD_SIZE, MASTER_ADDR, "
+                  "MASTER_PORT (or FEWGRASP_STORE_FILE) instead")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--dist-timeout", o->dist_timeout_s,
+                  "Seconds a worker waits for the others (rendezvous, each gradient sum) before it stops with an error")
+      ->check(CLI::Range(1.0, 86400.0));
   cmd->callback([o] { runTrain(*o); });
 }
 

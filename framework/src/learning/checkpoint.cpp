@@ -59,7 +59,8 @@ void saveCheckpoint(const std::filesystem::path& path, const Checkpoint& checkpo
   std::vector<std::string> names, keys, values;
   for (std::size_t i = 0; i < checkpoint.tensors.size(); ++i) {
     names.push_back(checkpoint.tensors[i].first);
-    archive.write("t" + std::to_string(i), checkpoint.tensors[i].second.detach().contiguous());
+    // Always as CPU tensors, so that a checkpoint written on a GPU loads on a machine without one.
+    archive.write("t" + std::to_string(i), checkpoint.tensors[i].second.detach().to(torch::kCPU).contiguous());
   }
   for (const auto& [k, v] : checkpoint.metadata) {
     keys.push_back(k);
@@ -75,7 +76,7 @@ Checkpoint loadCheckpoint(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError(path.string() + ": checkpoint file does not exist");
   torch::serialize::InputArchive archive;
   try {
-    archive.load_from(path.string());
+    archive.load_from(path.string(), torch::Device(torch::kCPU));  // map_location: CPU
   } catch (const c10::Error& e) {
     throw InputError(path.string() + ": not a readable torch archive (" +
                      std::string(e.what_without_backtrace()).substr(0, 120) + ")");

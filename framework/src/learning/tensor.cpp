@@ -56,7 +56,7 @@ torch::Tensor imagesToBatch(const std::vector<const RgbdImage*>& images, InputCh
 
 cv::Mat tensorToMat(const torch::Tensor& map) {
   if (map.dim() != 2) throw UsageError("tensorToMat: expected a 2-D tensor, got " + std::to_string(map.dim()) + "-D");
-  torch::Tensor t = map.detach().to(torch::kFloat32).contiguous();
+  torch::Tensor t = map.detach().to(torch::kCPU, torch::kFloat32).contiguous();
   cv::Mat m(int(t.size(0)), int(t.size(1)), CV_32FC1);
   std::memcpy(m.data, t.data_ptr<float>(), sizeof(float) * t.numel());
   return m;

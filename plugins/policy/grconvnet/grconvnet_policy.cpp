@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/learning/device.h"
 #include "fewgrasp/learning/seed.h"
 #include "fewgrasp/learning/tensor.h"
 #include "grconvnet_input.h"
@@ -18,12 +19,15 @@ plugin::ParamSchema GrConvNetPolicy::schema() {
   s.number("width_scale_px", 150.0, "width channel = opening in image pixels / this").range(1.0, 10000.0);
   s.number("dropout", 0.1, "dropout before the heads (training only)").range(0.0, 0.9);
   s.integer("threads", 1, "torch intra-op threads").range(1, 64);
+  learning::declareDevice(s);
   s.integer("seed", 0, "seed of the initial weights when no checkpoint is given").atLeast(0);
   return s;
 }
 
 GrConvNetPolicy::GrConvNetPolicy(const plugin::Params& p)
-    : input_size_(p.get<int>("input_size")), width_scale_px_(p.get<double>("width_scale_px")) {
+    : input_size_(p.get<int>("input_size")),
+      width_scale_px_(p.get<double>("width_scale_px")),
+      device_(learning::parseDevice(p.get<std::string>("device"))) {
   learning::setTorchThreads(p.get<int>("threads"));
   learning::seedTorch(static_cast<std::uint64_t>(p.get<std::int64_t>("seed")));
   NetworkOptions o;
@@ -32,6 +36,7 @@ GrConvNetPolicy::GrConvNetPolicy(const plugin::Params& p)
   net_ = Network(o);
   const std::filesystem::path ckpt = p.path("checkpoint");
   if (!ckpt.empty()) loadCheckpoint(ckpt);
+  net_->to(device_);
   net_->eval();
 }
 
@@ -49,7 +54,7 @@ void GrConvNetPolicy::reset() {}
 GraspMaps GrConvNetPolicy::predict(const RgbdImage& image) {
   torch::NoGradGuard no_grad;
   net_->eval();
-  const torch::Tensor x = inputTensor(image, input_size_).unsqueeze(0);
+  const torch::Tensor x = inputTensor(image, input_size_).unsqueeze(0).to(device_);
   const NetworkOutput out = net_->forward(x);
   GraspMaps maps;
   maps.encoding = MapEncoding::QualityAngleWidth;

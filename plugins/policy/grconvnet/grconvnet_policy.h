@@ -35,6 +35,8 @@ class GrConvNetPolicy : public Policy, public TrainablePolicy {
   Network& network() { return net_; }
   int inputSize() const { return input_size_; }
   double widthScalePx() const { return width_scale_px_; }
+  /// Where the network's weights live and run (the `device` parameter).
+  const torch::Device& device() const { return device_; }
 
   /// Writes weights and batch-norm statistics atomically, with `metadata` plus the network
   /// shape (policy, channels, input_size, width_scale_px), which loading checks; `extra`
@@ -51,6 +53,7 @@ class GrConvNetPolicy : public Policy, public TrainablePolicy {
   Network net_{nullptr};
   int input_size_ = 224;
   double width_scale_px_ = 150.0;
+  torch::Device device_{torch::kCPU};
 };
 
 }  // namespace fewgrasp::grconvnet

@@ -10,6 +10,7 @@
 #include "fewgrasp/core/progress.h"
 #include "fewgrasp/core/random.h"
 #include "fewgrasp/dataset/augmentation.h"
+#include "fewgrasp/learning/distributed.h"
 #include "fewgrasp/learning/loss_curve.h"
 #include "fewgrasp/learning/seed.h"
 #include "grconvnet_policy.h"
@@ -53,6 +54,11 @@ learning::NamedTensors adamState(torch::optim::Adam& adam, GrConvNetPolicy& poli
 }  // namespace
 
 TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
+  // Each worker would train alone and all would write the same files: refuse rather than do that.
+  if (const auto env = learning::DistributedEnvironment::fromEnvironment(); env.distributed())
+    throw InputError(request.config_file.string() + ": grconvnet trains in one process only (WORLD_SIZE = " +
+                     std::to_string(env.world_size) + "); its batch norm would need statistics synchronised "
+                     "across workers (docs/igml.md, \"Several processes\")");
   const TrainOptions o = TrainOptions::from(request.params, request.config_file.string());
   learning::setTorchThreads(request.threads);
   const auto start = std::chrono::steady_clock::now();
@@ -159,7 +165,7 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
     for (auto& group : adam.param_groups())
       static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learning_rate.at(step));
     adam.zero_grad();
-    torch::Tensor loss = trainingLoss(net_->forward(b.inputs), b.targets);
+    torch::Tensor loss = trainingLoss(net_->forward(b.inputs.to(device_)), b.targets.to(device_));
     loss.backward();
     adam.step();
     ++step;

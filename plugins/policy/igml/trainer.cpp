@@ -23,6 +23,8 @@
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/evaluation/task_evaluation.h"
 #include "fewgrasp/learning/checkpoint.h"
+#include "fewgrasp/learning/device.h"
+#include "fewgrasp/learning/distributed.h"
 #include "fewgrasp/learning/loss_curve.h"
 #include "fewgrasp/learning/lr_schedule.h"
 #include "fewgrasp/learning/seed.h"
@@ -159,6 +161,28 @@ class StepPrefetcher {
   std::thread worker_;  // last: started once the members it uses exist
 };
 
+/// Sums the workers' meta-gradients, meta losses and adaptive losses in one round trip. A
+/// gradient no worker defined (a parameter outside every task's graph) stays undefined, as in
+/// one process, so that Adam leaves it alone; a worker without a task this step adds zeros.
+void sumOverWorkers(learning::ProcessGroup& group, const std::vector<torch::Tensor>& params,
+                    std::vector<torch::Tensor>& grads, double& loss_sum, double& adaptive_sum, std::size_t step) {
+  std::vector<torch::Tensor> buffer;
+  auto defined = torch::zeros({std::int64_t(grads.size()) + 2});
+  for (std::size_t i = 0; i < grads.size(); ++i) {
+    defined[std::int64_t(i)] = grads[i].defined() ? 1.0 : 0.0;
+    buffer.push_back(grads[i].defined() ? grads[i] : torch::zeros_like(params[i]));
+  }
+  defined[std::int64_t(grads.size())] = loss_sum;
+  defined[std::int64_t(grads.size()) + 1] = adaptive_sum;
+  buffer.push_back(defined);
+  group.allReduceSum(buffer, "meta-gradient of step " + std::to_string(step + 1));
+  const torch::Tensor sums = buffer.back();
+  for (std::size_t i = 0; i < grads.size(); ++i)
+    grads[i] = sums[std::int64_t(i)].item<double>() > 0 ? buffer[i] : torch::Tensor();
+  loss_sum = sums[std::int64_t(grads.size())].item<double>();
+  adaptive_sum = sums[std::int64_t(grads.size()) + 1].item<double>();
+}
+
 }  // namespace
 
 plugin::ParamSchema IgmlPolicy::trainingSchema() const {
@@ -204,6 +228,13 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   const auto start_time = std::chrono::steady_clock::now();
   learning::setTorchThreads(request.threads);
   learning::seedTorch(request.seed);
+  // Several processes (fewgrasp train --nproc N, torchrun, Slurm): each makes and trains a share
+  // of every meta-batch's tasks, the meta-gradients are summed, rank 0 writes (docs/igml.md).
+  const auto env = learning::DistributedEnvironment::fromEnvironment();
+  const auto group = learning::ProcessGroup::join(
+      env, std::chrono::milliseconds(std::int64_t(1000 * request.distributed_timeout_s)));
+  const bool writer = group->rank() == 0;
+  device_ = learning::deviceForLocalRank(device_, env.local_rank);
 
   const dataset::Dataset ds = dataset::Dataset::open(p.path("dataset"));
   if (!ds.hasSplit("train")) throw InputError(p.path("dataset").string() + ": dataset has no train split");
@@ -272,10 +303,11 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
 
   // Parameters θ (and learned rates) start fresh, from init_checkpoint, or from last.pt.
   theta_ = net_->initialWeights();
+  for (auto& t : theta_) t = t.to(device_);
   const auto idx = adaptedIndices(*net_, inner_.scope);
   rates_.clear();
   if (p.get<bool>("learn_inner_lr"))
-    for (std::size_t k = 0; k < idx.size(); ++k) rates_.push_back(torch::full({}, inner_.lr, torch::kFloat32));
+    for (std::size_t k = 0; k < idx.size(); ++k) rates_.push_back(torch::full({}, inner_.lr, torch::TensorOptions(torch::kFloat32).device(device_)));
   const auto init = p.path("init_checkpoint");
   if (!init.empty()) {
     const auto c = learning::loadCheckpoint(init);
@@ -283,7 +315,8 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     auto named = net_->named(theta_);
     learning::copyTensorsInto(c, init, named, {"adam.", "inner_rate.", "average."});
     if (!rates_.empty() && c.has("inner_rate.0"))
-      for (std::size_t k = 0; k < rates_.size(); ++k) rates_[k] = c.tensor("inner_rate." + std::to_string(k), init).clone();
+      for (std::size_t k = 0; k < rates_.size(); ++k)
+        rates_[k] = c.tensor("inner_rate." + std::to_string(k), init).to(device_, false, /*copy=*/true);
     spdlog::info("starting from the weights of {}", init.string());
   }
   const auto meta_lr = learning::MultiStepSchedule::read(p, "meta_lr", request.config_file.string());
@@ -314,7 +347,8 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     const std::int64_t averaged = std::stoll(c.meta("average_count", "0"));
     if (averaging.enabled() && averaged > 0) {
       std::vector<torch::Tensor> mean;
-      for (std::size_t i = 0; i < params.size(); ++i) mean.push_back(c.tensor("average." + std::to_string(i), last_path).clone());
+      for (std::size_t i = 0; i < params.size(); ++i)
+        mean.push_back(c.tensor("average." + std::to_string(i), last_path).to(device_, false, /*copy=*/true));
       average.restore(std::move(mean), averaged);
     }
     adam.setSteps(std::stoll(c.meta("adam_step", "0")));
@@ -323,6 +357,20 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       curve.truncateAfter(double(step));
     }
     spdlog::info("resuming from {} at step {}", last_path.string(), step);
+  }
+  if (group->size() > 1) {
+    // Every worker resumed from last.pt of the same output folder; one that read another (or
+    // none: no shared file system) would train from other weights. Then all start from rank 0's.
+    std::vector<torch::Tensor> at_step{torch::full({1}, double(step))};
+    group->broadcast(at_step, "resume step");
+    if (std::size_t(at_step[0].item<double>()) != step)
+      throw InputError(out.string() + ": rank " + std::to_string(group->rank()) + " resumes at step " + std::to_string(step) +
+                       " but rank 0 at step " + std::to_string(std::size_t(at_step[0].item<double>())) +
+                       ": every worker must see the same output folder (a shared file system)");
+    std::vector<torch::Tensor> state = params;
+    state.insert(state.end(), adam.m().begin(), adam.m().end());
+    state.insert(state.end(), adam.v().begin(), adam.v().end());
+    group->broadcast(state, "weights and optimiser state");
   }
   for (auto& t : params) t.requires_grad_(true);
   // Points θ and the rates at weights laid out as `params` (params itself, or the running mean).
@@ -364,13 +412,19 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   auto validate = [&]() -> double {
     if (val_tasks.empty()) return std::numeric_limits<double>::quiet_NaN();
     int ok = 0, n = 0;
-    for (const dataset::Task* t : val_tasks) {
+    for (std::size_t i = 0; i < val_tasks.size(); ++i) {
+      if (int(i % std::size_t(group->size())) != group->rank()) continue;  // each worker judges its share
+      const dataset::Task* t = val_tasks[i];
       const auto r = evaluation::evaluateTask(*this, *t, std::min<int>(p.get<int>("validation_shots"), int(t->support.size())),
                                               ds.camera());
       ok += r.successes();
       n += int(r.examples.size());
     }
     reset();
+    std::vector<torch::Tensor> counts{torch::tensor({double(ok), double(n)})};
+    group->allReduceSum(counts, "validation counts");
+    ok = int(counts[0][0].item<double>());
+    n = int(counts[0][1].item<double>());
     return n ? double(ok) / n : std::numeric_limits<double>::quiet_NaN();
   };
 
@@ -402,7 +456,8 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       (support ? sx : qx).push_back(x);
       (support ? sy : qy).push_back(y);
     }
-    return Batch{torch::stack(sx), torch::stack(sy), torch::stack(qx), torch::stack(qy)};
+    return Batch{torch::stack(sx).to(device_), torch::stack(sy).to(device_), torch::stack(qx).to(device_),
+                 torch::stack(qy).to(device_)};
   };
 
   const Rng base_rng(request.seed);
@@ -412,9 +467,12 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   // prefetch on or off, reproduce the same batches.
   auto loadStep = [&, tasks_per_step](std::size_t s) {
     const auto t0 = std::chrono::steady_clock::now();
-    Rng rng = base_rng.fork(s);
     StepBatches out;
     for (int t = 0; t < tasks_per_step; ++t) {
+      // Each task of the meta-batch draws from its own stream (task 0 from the step's, as single-
+      // task runs always did), so a worker makes its share without making the others' first.
+      Rng rng = t == 0 ? base_rng.fork(s) : base_rng.fork(s).fork(std::uint64_t(t));
+      if (t % group->size() != group->rank()) continue;
       const dataset::Task& task = *train_tasks[std::size_t(rng.integer(0, std::int64_t(train_tasks.size()) - 1))];
       out.tasks.push_back(makeBatch(task, rng));
     }
@@ -453,14 +511,18 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       loss = loss.defined() ? loss + tl.meta_loss : tl.meta_loss;
       adaptive += tl.adaptive_loss;
     }
-    auto grads = torch::autograd::grad({loss}, params, {}, false, false, /*allow_unused=*/true);
+    std::vector<torch::Tensor> grads =
+        loss.defined() ? torch::autograd::grad({loss}, params, {}, false, false, /*allow_unused=*/true)
+                       : std::vector<torch::Tensor>(params.size());
+    double loss_sum = loss.defined() ? loss.item<double>() : 0.0;
+    if (group->size() > 1) sumOverWorkers(*group, params, grads, loss_sum, adaptive, step);
     clipGradients(grads, grad_clip);
     adam.setLearningRate(meta_lr.at(step));
     adam.step(params, grads);
     ++step;
     if (averaging.takes(step)) average.add(params);
     const double tasks = tasks_per_step;
-    meta_sum += loss.item<double>() / tasks;
+    meta_sum += loss_sum / tasks;
     adapt_sum += adaptive / tasks;
     ++window;
     if (step % log_every == 0 || step == steps_this_run) {
@@ -479,7 +541,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       curve.add(double(step), {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(), last_val});
       spdlog::info("step {}: validation success {:.1f}% on {} held-out tasks", step, 100.0 * last_val, val_tasks.size());
     }
-    if (step % checkpoint_every == 0 || step == steps_this_run) {
+    if (writer && (step % checkpoint_every == 0 || step == steps_this_run)) {
       saveCheckpoint(last_path, true, params);
       curve.writeCsv(csv_path);
       curve.writePng(png_path, meta["variant"] + " meta-training");
@@ -490,9 +552,9 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       std::snprintf(extra, sizeof extra, "meta %.4f adaptive %.4f val -", last_meta, last_adapt);
     else
       std::snprintf(extra, sizeof extra, "meta %.4f adaptive %.4f val %.1f%%", last_meta, last_adapt, 100.0 * last_val);
-    progress.update(step - first_step, extra);
+    if (writer) progress.update(step - first_step, extra);
   }
-  progress.finish();
+  if (writer) progress.finish();
   // Without prefetch the wait is the loading itself; with it, the part of the loading that the
   // network did not hide.
   const double compute_seconds =
@@ -502,11 +564,14 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     spdlog::info("per step: {:.0f} ms loading and augmenting ({}), {:.0f} ms waiting for images, {:.0f} ms network and validation",
                  1000.0 * data_seconds / n, prefetch ? "on a second thread" : "in line", 1000.0 * wait_seconds / n,
                  1000.0 * compute_seconds / n);
+    if (group->size() > 1)
+      spdlog::info("rank {} of {}: {:.1f} ms a step in collectives (summing the meta-gradient, waiting for the others)",
+                   group->rank(), group->size(), 1000.0 * group->communicationSeconds() / n);
   }
   TrainingSummary s;
   s.steps = step;
   if (step >= total_steps) {
-    saveCheckpoint(final_path, false, average.count() > 0 ? average.mean() : params);
+    if (writer) saveCheckpoint(final_path, false, average.count() > 0 ? average.mean() : params);
     s.final_checkpoint = final_path;
   } else {
     s.final_checkpoint = last_path;

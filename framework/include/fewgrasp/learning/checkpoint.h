@@ -27,10 +27,12 @@ struct Checkpoint {
   std::string meta(const std::string& key, const std::string& fallback = "") const;
 };
 
-/// Writes `checkpoint` to `path` atomically (temporary file, then rename).
+/// Writes `checkpoint` to `path` atomically (temporary file, then rename). Tensors are written
+/// as CPU tensors whatever device they are on, so every checkpoint loads on any machine.
 void saveCheckpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
 
-/// Reads a checkpoint; throws InputError naming the file if it is missing or not a
+/// Reads a checkpoint with every tensor on the CPU (map_location), also one that an older
+/// writer stored from a GPU; callers move what they need to their device. Throws InputError naming the file if it is missing or not a
 /// fewgrasp checkpoint.
 Checkpoint loadCheckpoint(const std::filesystem::path& path);
 

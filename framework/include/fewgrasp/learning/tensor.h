@@ -30,7 +30,8 @@ torch::Tensor imageToTensor(const RgbdImage& image, InputChannels channels);
 /// Stacks several images of equal size into [N, C, H, W]; throws UsageError if sizes differ.
 torch::Tensor imagesToBatch(const std::vector<const RgbdImage*>& images, InputChannels channels);
 
-/// A 2-D float tensor as a CV_32FC1 matrix (deep copy; the tensor may be on any layout).
+/// A 2-D float tensor as a CV_32FC1 matrix (deep copy; the tensor may be on any layout and
+/// any device).
 cv::Mat tensorToMat(const torch::Tensor& map);
 
 }  // namespace fewgrasp::learning

@@ -25,6 +25,9 @@ struct TrainingRequest {
   bool resume = false;                 ///< continue from output_dir/last.pt if present
   /// Optional cap on outer steps for this invocation (0 = as configured); for smoke runs.
   std::size_t max_steps = 0;
+  /// Multi-process runs (RANK, WORLD_SIZE, ... in the environment): how long a worker waits for
+  /// the others at the rendezvous and in each collective before it stops with an error.
+  double distributed_timeout_s = 300;
 };
 
 /// What a finished (or stopped) training run produced.
