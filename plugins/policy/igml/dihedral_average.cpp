@@ -52,8 +52,8 @@ std::pair<torch::Tensor, torch::Tensor> dihedralViews(const torch::Tensor& x, co
 
 torch::Tensor dihedralAverage(const torch::Tensor& x, const PrimitiveChannels& layout,
                               const std::function<torch::Tensor(const torch::Tensor&)>& predict, bool one_batch) {
-  if (x.dim() != 4 || x.size(0) != 1 || x.size(2) != x.size(3))
-    throw UsageError("dihedral test-time augmentation: expected one square image [1, C, S, S], got sizes " +
+  if (x.dim() != 4 || x.size(0) < 1 || x.size(2) != x.size(3))
+    throw UsageError("dihedral test-time augmentation: expected square images [N, C, S, S], got sizes " +
                      c10::str(x.sizes()));
   const int n = layout.orientations, per = layout.orientations + layout.widths;
   checkBins(n);
@@ -63,7 +63,7 @@ torch::Tensor dihedralAverage(const torch::Tensor& x, const PrimitiveChannels& l
     for (int k = 0; k < 4; ++k) views.push_back(turnedView(x, mirror, k));
   std::vector<torch::Tensor> predicted;
   if (one_batch) {
-    predicted = predict(torch::cat(views, 0)).split(1, 0);
+    predicted = predict(torch::cat(views, 0)).split(x.size(0), 0);  // view-major: N images per view
   } else {
     for (const torch::Tensor& v : views) predicted.push_back(predict(v));
   }

@@ -20,11 +20,12 @@ struct PrimitiveChannels {
 };
 
 /// The mean over the eight symmetries T of T⁻¹(predict(T(x))), where T⁻¹ also moves each
-/// orientation map to the bin of the original image. `x` is [1, C, S, S] (square), `predict`
-/// returns [1, branches * (n + m), s, s] maps whose cells tile the image evenly. Throws
-/// UsageError for a non-square input or an odd n (a quarter turn would fall between bins).
-/// `one_batch`: `predict` gets the eight views as one batch [8, C, S, S] (faster; only for a
-/// network whose outputs do not depend on the rest of the batch, i.e. no batch statistics).
+/// orientation map to the bin of the original image, for each of the N images of `x`
+/// [N, C, S, S] (square): `predict` returns [N, branches * (n + m), s, s] maps whose cells tile
+/// the image evenly for a view of the N images. Throws UsageError for a non-square input or an
+/// odd n (a quarter turn would fall between bins). `one_batch`: `predict` gets the eight views
+/// as one batch [8N, C, S, S], view by view (faster; only for a network whose outputs do not
+/// depend on the rest of the batch, i.e. no batch statistics).
 torch::Tensor dihedralAverage(const torch::Tensor& x, const PrimitiveChannels& layout,
                               const std::function<torch::Tensor(const torch::Tensor&)>& predict,
                               bool one_batch = false);

@@ -4,6 +4,7 @@
 #include <torch/autograd.h>
 
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/learning/device.h"
 #include "fewgrasp/learning/seed.h"
 #include "fewgrasp/learning/tensor.h"
 
@@ -43,11 +44,13 @@ plugin::ParamSchema IgmlPolicy::schema(Variant variant) {
            "best c in the view (the views' mean is then divided by its largest mean weight); 0: off, as the paper")
       .range(0, 1000);
   s.integer("threads", 1, "torch threads").range(1, 64);
+  learning::declareDevice(s);
   s.integer("init_seed", 0, "seed of the initial weights when no checkpoint is given").atLeast(0);
   return s;
 }
 
-IgmlPolicy::IgmlPolicy(const plugin::Params& p, Variant variant) : variant_(variant) {
+IgmlPolicy::IgmlPolicy(const plugin::Params& p, Variant variant)
+    : variant_(variant), device_(learning::parseDevice(p.get<std::string>("device"))) {
   NetworkConfig c;
   c.backbone = p.get<std::string>("backbone");
   c.input = learning::parseInputChannels(p.get<std::string>("input"));
@@ -66,7 +69,9 @@ IgmlPolicy::IgmlPolicy(const plugin::Params& p, Variant variant) : variant_(vari
   appearance_gamma_ = p.get<double>("appearance_gamma");
   learning::setTorchThreads(p.get<int>("threads"));
   learning::seedTorch(std::uint64_t(p.get<std::int64_t>("init_seed")));
+  // Drawn on the CPU whatever the device, so a seed gives the same initial weights everywhere.
   theta_ = net_->initialWeights();
+  for (auto& t : theta_) t = t.to(device_);
   const auto ckpt = p.path("checkpoint");
   if (!ckpt.empty()) loadWeights(ckpt);
 }
@@ -85,7 +90,8 @@ void IgmlPolicy::loadWeights(const std::filesystem::path& file) {
       throw InputError(file.string() + ": checkpoint learned inner rates for adapt = '" + c.meta("adapt") +
                        "' but the configuration asks for adapt = '" +
                        (inner_.scope == AdaptScope::All ? "all" : "head") + "'");
-    for (std::size_t k = 0; k < idx.size(); ++k) rates_.push_back(c.tensor("inner_rate." + std::to_string(k), file).clone());
+    for (std::size_t k = 0; k < idx.size(); ++k)
+      rates_.push_back(c.tensor("inner_rate." + std::to_string(k), file).to(device_, /*non_blocking=*/false, /*copy=*/true));
   }
   reset();
 }
@@ -110,7 +116,7 @@ std::pair<torch::Tensor, torch::Tensor> IgmlPolicy::supportTensors(const Support
       if (ex.targets[b]) branches[b] = BranchLabel{{ex.targets[b]->grasp}, ex.targets[b]->pose_known};
     labels.push_back(makeLabels(branches, cv::Size(ex.image.width(), ex.image.height()), labels_));
   }
-  return {learning::imagesToBatch(images, input_), torch::stack(labels)};
+  return {learning::imagesToBatch(images, input_).to(device_), torch::stack(labels).to(device_)};
 }
 
 PrimitiveChannels IgmlPolicy::primitiveChannels() const {
@@ -153,8 +159,21 @@ torch::Tensor IgmlPolicy::logits(const torch::Tensor& x) const {
   return net_->forward(x, adapted_ ? phi_ : theta_);
 }
 
-GraspMaps IgmlPolicy::predict(const RgbdImage& image) {
-  const torch::Tensor x = learning::imageToTensor(image, input_).unsqueeze(0);
+GraspMaps IgmlPolicy::predict(const RgbdImage& image) { return predictBatch({&image}).front(); }
+
+std::vector<GraspMaps> IgmlPolicy::predictBatch(const std::vector<const RgbdImage*>& images) {
+  if (images.empty()) return {};
+  bool same_size = true;
+  for (const RgbdImage* im : images)
+    same_size = same_size && im->width() == images[0]->width() && im->height() == images[0]->height();
+  // With batch statistics a prediction depends on its batch, so each image goes alone, as one
+  // image always did; images of different sizes cannot share a batch either.
+  if (images.size() > 1 && (net_->config().norm == Norm::Batch || !same_size)) {
+    std::vector<GraspMaps> out;
+    for (const RgbdImage* im : images) out.push_back(predictBatch({im}).front());
+    return out;
+  }
+  const torch::Tensor x = learning::imagesToBatch(images, input_).to(device_);
   const std::int64_t nb = net_->config().branches, per = labels_.layout.channels();
   const bool matching = !exemplars_.empty();
   // With appearance matching each view gives its weighted maps and then its weights, repeated
@@ -172,27 +191,33 @@ GraspMaps IgmlPolicy::predict(const RgbdImage& image) {
   };
   PrimitiveChannels layout = primitiveChannels();
   if (matching) layout.branches *= 2;  // the weights travel as a second set of branches
-  const torch::Tensor out =
-      (dihedral_ ? dihedralAverage(x, layout, view, /*one_batch=*/net_->config().norm != Norm::Batch) : view(x))[0];
-  torch::Tensor p = out;
-  if (matching) {
-    const auto h = out.size(1), w = out.size(2);
-    // Divide by the largest mean weight: where the views agree on the best-looking cell this
-    // is 1; where they do not, the best cell's confidence is restored to what one view gives.
-    const torch::Tensor mean_weights = out.narrow(0, nb * per, nb * per).view({nb, per, h, w}).select(1, 0);
-    const torch::Tensor top = mean_weights.amax({1, 2}).clamp_min(1e-12).view({nb, 1, 1, 1});
-    p = (out.narrow(0, 0, nb * per).view({nb, per, h, w}) / top).view({nb * per, h, w});
+  const torch::Tensor all =
+      (dihedral_ ? dihedralAverage(x, layout, view, /*one_batch=*/net_->config().norm != Norm::Batch) : view(x))
+          .to(torch::kCPU);
+  std::vector<GraspMaps> result;
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const torch::Tensor out = all[std::int64_t(i)];
+    torch::Tensor p = out;
+    if (matching) {
+      const auto h = out.size(1), w = out.size(2);
+      // Divide by the largest mean weight: where the views agree on the best-looking cell this
+      // is 1; where they do not, the best cell's confidence is restored to what one view gives.
+      const torch::Tensor mean_weights = out.narrow(0, nb * per, nb * per).view({nb, per, h, w}).select(1, 0);
+      const torch::Tensor top = mean_weights.amax({1, 2}).clamp_min(1e-12).view({nb, 1, 1, 1});
+      p = (out.narrow(0, 0, nb * per).view({nb, per, h, w}) / top).view({nb * per, h, w});
+    }
+    GraspMaps maps;
+    maps.encoding = MapEncoding::GraspPrimitives;
+    maps.layout = labels_.layout;
+    maps.image_size = cv::Size(images[i]->width(), images[i]->height());
+    for (int b = 0; b < nb; ++b) {
+      std::vector<cv::Mat> channels;
+      for (int c = 0; c < per; ++c) channels.push_back(learning::tensorToMat(p[b * per + c]));
+      maps.branches.push_back(std::move(channels));
+    }
+    result.push_back(std::move(maps));
   }
-  GraspMaps maps;
-  maps.encoding = MapEncoding::GraspPrimitives;
-  maps.layout = labels_.layout;
-  maps.image_size = cv::Size(image.width(), image.height());
-  for (int b = 0; b < nb; ++b) {
-    std::vector<cv::Mat> channels;
-    for (int c = 0; c < per; ++c) channels.push_back(learning::tensorToMat(p[b * per + c]));
-    maps.branches.push_back(std::move(channels));
-  }
-  return maps;
+  return result;
 }
 
 }  // namespace fewgrasp::igml

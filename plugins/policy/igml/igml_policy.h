@@ -8,6 +8,7 @@
 #include <torch/types.h>
 
 #include "fewgrasp/plugin/params.h"
+#include "fewgrasp/policy/batch_prediction.h"
 #include "fewgrasp/policy/policy.h"
 #include "fewgrasp/policy/trainable.h"
 #include "appearance_match.h"
@@ -22,7 +23,7 @@ namespace fewgrasp::igml {
 enum class Variant { P, PN };
 
 /// IGML-P / IGML-PN: one implementation, two registered configurations.
-class IgmlPolicy : public Policy, public TrainablePolicy {
+class IgmlPolicy : public Policy, public TrainablePolicy, public BatchPredictingPolicy {
  public:
   /// Policy parameters; `variant` only changes defaults (adaptive κ: 0 for P, 0.09 for PN).
   static plugin::ParamSchema schema(Variant variant);
@@ -32,6 +33,9 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   void adapt(const SupportSet& support) override;
   void reset() override;
   GraspMaps predict(const RgbdImage& image) override;
+  /// The images as one batch (8N views with dihedral test-time augmentation), unless the network
+  /// uses batch statistics or the sizes differ: then one at a time, as predict().
+  std::vector<GraspMaps> predictBatch(const std::vector<const RgbdImage*>& images) override;
 
   plugin::ParamSchema trainingSchema() const override;
   TrainingSummary train(const TrainingRequest& request) override;
@@ -44,6 +48,8 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   const InnerLoop& innerLoop() const { return inner_; }
   const LabelGeometry& labelGeometry() const { return labels_; }
   bool adapted() const { return adapted_; }
+  /// Where θ, φ and every batch live (the `device` parameter).
+  const torch::Device& device() const { return device_; }
   /// Support images and labels for adaptation, as the trainer and adapt() build them.
   std::pair<torch::Tensor, torch::Tensor> supportTensors(const SupportSet& support) const;
   /// The metadata every checkpoint of this policy carries (network signature, variant).
@@ -61,6 +67,7 @@ class IgmlPolicy : public Policy, public TrainablePolicy {
   PrimitiveChannels primitiveChannels() const;
 
   Variant variant_;
+  torch::Device device_;
   learning::InputChannels input_;
   std::unique_ptr<Network> net_;
   InnerLoop inner_;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 
 #include <opencv2/core.hpp>
 #include <torch/torch.h>
@@ -152,6 +153,36 @@ TEST(AppearanceMatch, PolicyKeepsTheDemonstratedCellAndLowersTheRest) {
 // query that shares nothing with the support: each view's best-matching cell lies elsewhere, so
 // the views' mean weight stays below 1 everywhere. Dividing by its largest value gives that cell
 // the confidence one view gives (0.5) and leaves every other cell below it.
+// A batch of queries gives each the maps it gets alone: with the eight views and matching (one
+// batch of 8N views), without either, and with batch statistics (then image by image).
+TEST(AppearanceMatch, PredictingABatchGivesEachImageItsOwnMaps) {
+  const SupportSet support = oneTargetSupport();
+  const RgbdImage q1 = texturedImage(11), q2 = texturedImage(12), q3 = support.examples[0].image;
+  for (const auto& [gamma, tta, norm] : {std::tuple<double, const char*, const char*>{16.0, "dihedral", "none"},
+                                         {0.0, "none", "none"},
+                                         {16.0, "dihedral", "batch"}}) {
+    plugin::Params p = tinyPolicy(gamma);
+    p.set("test_time_augmentation", std::string(tta));
+    p.set("norm", std::string(norm));
+    IgmlPolicy policy(p, Variant::P);
+    policy.adapt(support);
+    const std::vector<GraspMaps> batch = policy.predictBatch({&q1, &q2, &q3});
+    ASSERT_EQ(batch.size(), 3u);
+    const RgbdImage* alone[] = {&q1, &q2, &q3};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const GraspMaps one = policy.predict(*alone[i]);
+      ASSERT_EQ(batch[i].branches.size(), one.branches.size());
+      for (std::size_t b = 0; b < one.branches.size(); ++b)
+        for (std::size_t c = 0; c < one.branches[b].size(); ++c)
+          EXPECT_LT(cv::norm(batch[i].branches[b][c], one.branches[b][c], cv::NORM_INF), 1e-5)
+              << "gamma " << gamma << ", " << tta << ", norm " << norm << ": image " << i << " branch " << b
+              << " channel " << c;
+    }
+    // The images differ, so a batch that mixed them up would show.
+    EXPECT_GT(cv::norm(batch[0].branches[0][0], batch[1].branches[0][0], cv::NORM_INF), 1e-6);
+  }
+}
+
 TEST(AppearanceMatch, PolicyGivesTheBestMeanMatchTheConfidenceOfOneView) {
   const SupportSet support = oneTargetSupport();
 
