@@ -30,6 +30,19 @@ if(_learning_sources)
   add_library(fewgrasp::learning ALIAS fewgrasp_learning)
   target_link_libraries(fewgrasp_learning PUBLIC fewgrasp ${TORCH_LIBRARIES} PRIVATE fewgrasp_warnings)
   target_compile_options(fewgrasp_learning PUBLIC -Wno-unused-parameter)
+  # Multi-process training (learning/distributed.h) uses c10d's Gloo backend, which libtorch
+  # carries, but its header needs Gloo's own headers: Debian's libgloo-dev, or for an upstream
+  # libtorch the gloo/ folder of the PyTorch source it was built from (FEWGRASP_GLOO_INCLUDE_DIR).
+  # Without them fewgrasp still builds and trains in one process.
+  find_path(FEWGRASP_GLOO_INCLUDE_DIR gloo/context.h HINTS ${TORCH_INCLUDE_DIRS})
+  find_file(_c10d_gloo_header torch/csrc/distributed/c10d/ProcessGroupGloo.hpp HINTS ${TORCH_INCLUDE_DIRS})
+  if(FEWGRASP_GLOO_INCLUDE_DIR AND _c10d_gloo_header)
+    target_compile_definitions(fewgrasp_learning PRIVATE FEWGRASP_HAVE_GLOO USE_C10D_GLOO)
+    target_include_directories(fewgrasp_learning PRIVATE ${FEWGRASP_GLOO_INCLUDE_DIR})
+    message(STATUS "fewgrasp: multi-process training with c10d Gloo (${FEWGRASP_GLOO_INCLUDE_DIR}/gloo)")
+  else()
+    message(STATUS "fewgrasp: no Gloo headers found: training runs in one process only (install libgloo-dev)")
+  endif()
 endif()
 
 # The `fewgrasp` program. Each subcommand is one file in src/cli/ that registers itself.
@@ -64,3 +77,11 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fewgraspConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fewgraspConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fewgraspConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/FewgraspCoreDependencies.cmake ${PROJECT_SOURCE_DIR}/cmake/FewgraspPlugin.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fewgrasp)
+
+# fewgrasp-export-weights: a checkpoint's weights as a torch.save file (learning/weight_export.h).
+add_executable(fewgrasp_export_weights tools/export_weights.cpp)
+# Built with its install RPATH, as fewgrasp_learning is (bin/ and lib/ lie alike in both trees).
+set_target_properties(fewgrasp_export_weights PROPERTIES OUTPUT_NAME fewgrasp-export-weights
+  BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(fewgrasp_export_weights PRIVATE fewgrasp_learning fewgrasp_warnings)
+install(TARGETS fewgrasp_export_weights RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
