@@ -137,6 +137,19 @@ void PolicyPredict(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(policy.predict(query).branches.size());
 }
 
+// predictBatch on `batch` queries at once (eight views each, matching on); the time is per image,
+// so batch 1 reads as PolicyPredict/matching:1 and larger batches show what one pass saves.
+void PolicyPredictBatch(benchmark::State& state) {
+  IgmlPolicy policy(policyParams(true), Variant::P);
+  policy.adapt(supportSet(5));
+  std::vector<RgbdImage> queries;
+  for (int i = 0; i < state.range(0); ++i) queries.push_back(randomImage(99 + i));
+  std::vector<const RgbdImage*> batch;
+  for (const auto& q : queries) batch.push_back(&q);
+  for (auto _ : state) benchmark::DoNotOptimize(policy.predictBatch(batch).size());
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
 void MetaStep(benchmark::State& state, const std::string& backbone, bool second_order) {
   learning::setTorchThreads(threads());
   torch::manual_seed(0);
@@ -161,6 +174,7 @@ BENCHMARK_CAPTURE(Adapt, compact, std::string("compact"))->Arg(1)->Arg(5)->Unit(
 // Policy level (compact): shots x appearance matching off / on; prediction after 5-shot adaptation.
 BENCHMARK(PolicyAdapt)->ArgNames({"shots", "matching"})->Args({1, 0})->Args({1, 1})->Args({5, 0})->Args({5, 1})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(PolicyPredict)->ArgName("matching")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(PolicyPredictBatch)->ArgName("batch")->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(MetaStep, compact_second_order, std::string("compact"), true)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(MetaStep, compact_first_order, std::string("compact"), false)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_CAPTURE(Predict, resnet50_40, std::string("resnet50_40"))->Unit(benchmark::kMillisecond)->Iterations(3);
