@@ -159,7 +159,7 @@ void IgmlPolicy::adapt(const SupportSet& support) {
     // The masks travel through the views as one more width channel per branch, which the
     // views turn with the image and leave otherwise as they are.
     const std::int64_t per = layout.orientations + layout.widths, nb = layout.branches;
-    const torch::Tensor masks = supportMasks(support, y.size(2), y.size(3));
+    const torch::Tensor masks = supportMasks(support, y.size(2), y.size(3)).to(device_);
     std::vector<torch::Tensor> packed;
     for (std::int64_t b = 0; b < nb; ++b) {
       packed.push_back(y.narrow(1, b * per, per));
