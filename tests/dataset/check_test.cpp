@@ -6,7 +6,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/error.h"
 #include "fewgrasp/dataset/check.h"
+#include "fewgrasp/dataset/dataset.h"
 #include "test_dataset_fixture.h"
 
 namespace fs = std::filesystem;
@@ -106,4 +108,84 @@ TEST(Check, NotADatasetFolder) {
   const CheckReport r = check("/nonexistent/fewgrasp_dataset");
   ASSERT_EQ(r.problems.size(), 1u);
   EXPECT_NE(r.problems[0].message.find("not a directory"), std::string::npos);
+}
+
+// Fuzz mutants of a label's `branch` (2, 3, 100, 2^32): each one is reported as a problem of its
+// label, and the other problems of the dataset are still in the report (they once indexed a
+// two-element array out of bounds and lost the whole report).
+TEST(Check, BranchOutOfRangeIsReportedAndTheRestOfTheReportKept) {
+  for (const std::string bad : {"2", "3", "100", "4294967296"}) {
+    const fs::path d = dataset_test::tempFolder("branch_" + bad);
+    fs::copy(dataset_test::smallDataset(), d, fs::copy_options::recursive);
+    const fs::path task = d / "test1" / "task_000";
+    replaceInFile(task / "q00_label.yaml", "branch: 0", "branch: " + bad);
+    fs::remove(task / "q01_rgb.png");
+    const CheckReport r = check(d);
+    EXPECT_TRUE(reported(r, "q00_label.yaml", "branch: value " + bad + " is out of range; expected -1, 0 or 1")) << dump(r);
+    EXPECT_TRUE(reported(r, "q00_label.yaml", "no object with branch 0")) << dump(r);
+    EXPECT_TRUE(reported(r, "q01_rgb.png", "missing")) << dump(r);
+  }
+}
+
+// A stem with a folder in it scored another task's example under this task's targets.
+TEST(Check, ExampleStemWithAFolderIsReported) {
+  const fs::path d = dataset_test::tempFolder("stem");
+  fs::copy(dataset_test::smallDataset(), d, fs::copy_options::recursive);
+  const fs::path task = d / "test1" / "task_000" / "task.yaml";
+  std::string text = readTextFile(task);
+  const auto q = text.find("query: [");
+  ASSERT_NE(q, std::string::npos);
+  text.insert(q + 8, "../task_001/q00, ");
+  std::ofstream(task, std::ios::binary) << text;
+  const CheckReport r = check(d);
+  EXPECT_TRUE(reported(r, "test1/task_000/task.yaml", "stem '../task_001/q00' is not a file name stem")) << dump(r);
+  EXPECT_THROW(Dataset::open(d), InputError);
+}
+
+// The size comes from the PNG header: a huge image is refused without being decoded.
+TEST(Check, ImageSizeIsCheckedFromThePngHeaderBeforeDecoding) {
+  const fs::path d = dataset_test::tempFolder("huge_png");
+  fs::copy(dataset_test::smallDataset(), d, fs::copy_options::recursive);
+  const fs::path png = d / "test1" / "task_000" / "q00_rgb.png";
+  std::string bytes = readTextFile(png);
+  ASSERT_GT(bytes.size(), 24u);
+  for (int i = 0; i < 2; ++i) {  // width and height = 30000 (big-endian), IHDR's CRC left stale
+    const std::uint32_t v = 30000;
+    for (int b = 0; b < 4; ++b) bytes[std::size_t(16 + 4 * i + b)] = char((v >> (24 - 8 * b)) & 0xff);
+  }
+  std::ofstream(png, std::ios::binary) << bytes;
+  const CheckReport r = check(d);
+  EXPECT_TRUE(reported(r, "q00_rgb.png", "image is 30000x30000; expected the camera's 448x448")) << dump(r);
+  const Dataset ds = Dataset::open(d);
+  try {
+    ds.task("test1", "task_000").query.front().load(ds.camera());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("image is 30000x30000"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Check, RequireValidLooksOnlyAtTheTasksToBeScoredAndNamesTheFirstProblem) {
+  const fs::path d = dataset_test::tempFolder("require_valid");
+  fs::copy(dataset_test::smallDataset(), d, fs::copy_options::recursive);
+  // o1 = o2 in test2 only.
+  const fs::path task = d / "test2" / "task_000" / "task.yaml";
+  std::string text = readTextFile(task);
+  const auto o1 = text.find("object: ") + 8, o2 = text.find("object: ", o1) + 8;
+  text.replace(o2, text.find(',', o2) - o2, text.substr(o1, text.find(',', o1) - o1));
+  std::ofstream(task, std::ios::binary) << text;
+  CheckOptions test1;
+  test1.splits = {"test1"};
+  EXPECT_NO_THROW(requireValid(d, test1, "eval"));
+  CheckOptions test2;
+  test2.splits = {"test2"};
+  test2.max_tasks_per_split = 1;
+  try {
+    requireValid(d, test2, "eval");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("dataset check found"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("targets: o1 and o2 are the same object"), std::string::npos) << msg;
+  }
 }

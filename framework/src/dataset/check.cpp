@@ -12,6 +12,7 @@
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/pipeline/diagnostics.h"
 #include "format.h"
+#include "png_header.h"
 #include "yaml_read.h"
 
 namespace fs = std::filesystem;
@@ -56,6 +57,17 @@ class Checker {
 cv::Mat readImage(Checker& c, const fs::path& f, int type, const char* what, const PinholeIntrinsics& k) {
   if (!fs::exists(f)) {
     c.add(f, "file is missing");
+    return {};
+  }
+  // The size is read from the header first: decoding a huge image would allocate gigabytes.
+  const auto size = detail::readPngSize(f);
+  if (!size) {
+    c.add(f, "not a PNG (no PNG signature and IHDR header)");
+    return {};
+  }
+  if (size->width != k.width || size->height != k.height) {
+    c.add(f, "image is " + std::to_string(size->width) + "x" + std::to_string(size->height) + "; expected the camera's " +
+                 std::to_string(k.width) + "x" + std::to_string(k.height));
     return {};
   }
   cv::Mat m = cv::imread(f.string(), cv::IMREAD_UNCHANGED);
@@ -122,6 +134,22 @@ void checkGrasp(Checker& c, const fs::path& f, const std::string& where, const G
 }  // namespace
 
 CheckReport check(const fs::path& dir, bool progress) {
+  CheckOptions o;
+  o.progress = progress;
+  return check(dir, o);
+}
+
+void requireValid(const fs::path& dir, const CheckOptions& options, const std::string& what) {
+  const CheckReport r = check(dir, options);
+  if (r.ok()) return;
+  throw InputError(dir.string() + ": dataset check found " + std::to_string(r.problems.size()) + " problem" +
+                   (r.problems.size() == 1 ? "" : "s") + " in the tasks " + what + " would score, so its figures could be " +
+                   "wrong; the first: " + r.problems.front().format() + " (run 'fewgrasp dataset check " + dir.string() +
+                   "' for all)");
+}
+
+CheckReport check(const fs::path& dir, const CheckOptions& options) {
+  const bool progress = options.progress;
   CheckReport report;
   Checker c(report);
   if (!fs::is_directory(dir)) {
@@ -156,6 +184,8 @@ CheckReport check(const fs::path& dir, bool progress) {
   };
   std::vector<Pending> tasks;
   for (const auto& sc : counts) {
+    if (!options.splits.empty() && std::find(options.splits.begin(), options.splits.end(), sc.name) == options.splits.end())
+      continue;
     const fs::path splitDir = dir / sc.name;
     if (!fs::is_directory(splitDir)) {
       c.add(splitDir, "split folder is missing (listed in dataset.yaml)");
@@ -171,6 +201,9 @@ CheckReport check(const fs::path& dir, bool progress) {
       c.add(infoFile, "splits." + sc.name + ".tasks = " + std::to_string(sc.tasks) + " but the folder holds " +
                           std::to_string(taskDirs.size()) + " tasks");
     std::size_t examples = 0;
+    // Only the first max_tasks tasks (as eval and compare take them) when limited.
+    const bool limited = options.max_tasks_per_split > 0 && taskDirs.size() > options.max_tasks_per_split;
+    if (limited) taskDirs.resize(options.max_tasks_per_split);
     for (const auto& td : taskDirs) {
       auto cfg = c.load(td / detail::kTaskFile);
       if (!cfg) continue;
@@ -194,7 +227,7 @@ CheckReport check(const fs::path& dir, bool progress) {
       examples += t.training.empty() ? stems.size() : t.training.size() + t.held_out.size();
       tasks.push_back({std::move(t)});
     }
-    if (examples != sc.examples)
+    if (!limited && examples != sc.examples)
       c.add(infoFile, "splits." + sc.name + ".examples = " + std::to_string(sc.examples) + " but the tasks list " +
                           std::to_string(examples));
   }
@@ -242,7 +275,8 @@ CheckReport check(const fs::path& dir, bool progress) {
               c.add(e.label, where + ": a " + it->second + " object in a " + t.split + " scene; expected only " + wantPool + " objects");
             if (!inst.empty() && cv::countNonZero(inst == o.instance) == 0)
               c.add(e.instances, where + ": instance " + std::to_string(o.instance) + " does not appear (empty mask)");
-            if (o.branch >= 0 && o.object_id != t.targets[std::size_t(o.branch)])
+            // readLabel reports a branch outside -1..1; never index the two targets with one.
+            if (o.branch >= 0 && o.branch < int(t.targets.size()) && o.object_id != t.targets[std::size_t(o.branch)])
               c.add(e.label, where + ": branch " + std::to_string(o.branch) + " but the task's target is '" + t.targets[std::size_t(o.branch)] + "'");
             for (std::size_t gi = 0; gi < o.grasps.size(); ++gi)
               checkGrasp(c, e.label, where + ".grasps[" + std::to_string(gi) + "]", o.grasps[gi], inst, o.instance, false, &info.camera, depth);

@@ -8,6 +8,7 @@
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/error.h"
 #include "format.h"
+#include "png_header.h"
 
 namespace fs = std::filesystem;
 
@@ -52,8 +53,14 @@ SupportExample ExampleData::toSupportExample() const {
 
 namespace {
 
-cv::Mat readPng(const fs::path& file, int flags) {
+cv::Mat readPng(const fs::path& file, int flags, const PinholeIntrinsics& k) {
   if (!fs::exists(file)) throw InputError(file.string() + ": file is missing");
+  // The size is read from the header first: decoding a huge image would allocate gigabytes.
+  const auto size = detail::readPngSize(file);
+  if (!size) throw InputError(file.string() + ": not a PNG (no PNG signature and IHDR header)");
+  if (size->width != k.width || size->height != k.height)
+    throw InputError(file.string() + ": image is " + std::to_string(size->width) + "x" + std::to_string(size->height) +
+                     "; expected the camera's " + std::to_string(k.width) + "x" + std::to_string(k.height));
   cv::Mat m = cv::imread(file.string(), flags);
   if (m.empty()) throw InputError(file.string() + ": cannot read the image (not a PNG or damaged)");
   return m;
@@ -64,15 +71,15 @@ cv::Mat readPng(const fs::path& file, int flags) {
 ExampleData Example::load(const CameraModel& camera) const {
   ExampleData out;
   const auto& k = camera.intrinsics();
-  cv::Mat bgr = readPng(rgb, cv::IMREAD_UNCHANGED);
+  cv::Mat bgr = readPng(rgb, cv::IMREAD_UNCHANGED, k);
   if (bgr.type() != CV_8UC3)
     throw InputError(rgb.string() + ": expected an 8-bit RGB PNG, got " + std::to_string(bgr.channels()) +
                      " channel(s) of depth " + std::to_string(bgr.depth()));
   cv::cvtColor(bgr, out.image.rgb, cv::COLOR_BGR2RGB);
-  cv::Mat d16 = readPng(depth, cv::IMREAD_UNCHANGED);
+  cv::Mat d16 = readPng(depth, cv::IMREAD_UNCHANGED, k);
   if (d16.type() != CV_16UC1) throw InputError(depth.string() + ": expected a 16-bit one-channel PNG (millimetres)");
   d16.convertTo(out.image.depth, CV_32FC1, detail::kDepthUnitM);
-  cv::Mat inst = readPng(instances, cv::IMREAD_UNCHANGED);
+  cv::Mat inst = readPng(instances, cv::IMREAD_UNCHANGED, k);
   if (inst.type() != CV_8UC1) throw InputError(instances.string() + ": expected an 8-bit one-channel PNG");
   for (const auto& [file, m] : {std::pair<const fs::path&, const cv::Mat&>{rgb, out.image.rgb}, {depth, d16}, {instances, inst}}) {
     if (m.cols != k.width || m.rows != k.height)

@@ -208,12 +208,16 @@ bool readLabel(YamlConfig& cfg, ExampleData& out) {
       ObjectLabel l;
       l.object_id = readString(cfg, ob, "id", p).value_or("");
       l.family = readString(cfg, ob, "family", p).value_or("");
-      l.instance = int(readInt(cfg, ob, "instance", p).value_or(0));
-      if (l.instance < 1 || l.instance > 255)
-        cfg.problem(ob["instance"], p + ".instance", "value " + std::to_string(l.instance) + " is out of range; expected 1..255");
-      l.branch = int(readInt(cfg, ob, "branch", p).value_or(-1));
-      if (l.branch < -1 || l.branch > 1)
-        cfg.problem(ob["branch"], p + ".branch", "value " + std::to_string(l.branch) + " is out of range; expected -1, 0 or 1");
+      // Range-checked as read (64-bit), then narrowed: a value out of range is reported and
+      // replaced by a harmless one, so no reader indexes an array with it.
+      const long long instance = readInt(cfg, ob, "instance", p).value_or(0);
+      if (instance < 1 || instance > 255)
+        cfg.problem(ob["instance"], p + ".instance", "value " + std::to_string(instance) + " is out of range; expected 1..255");
+      l.instance = instance >= 1 && instance <= 255 ? int(instance) : 0;
+      const long long branch = readInt(cfg, ob, "branch", p).value_or(-1);
+      if (branch < -1 || branch > 1)
+        cfg.problem(ob["branch"], p + ".branch", "value " + std::to_string(branch) + " is out of range; expected -1, 0 or 1");
+      l.branch = branch >= -1 && branch <= 1 ? int(branch) : -1;
       l.visible_fraction = readDouble(cfg, ob, "visible_fraction", p, false).value_or(1.0);
       readGrasps(cfg, ob, "grasps", p, l.grasps);
       readGrasps(cfg, ob, "target_grasps", p, l.target_grasps);
@@ -287,8 +291,16 @@ bool readTask(YamlConfig& cfg, const fs::path& folder, const std::string& split,
   } else {
     cfg.checkKeys(ex, "examples", {"support", "query", "training", "held_out"});
     auto fill = [&](const char* key, std::vector<Example>& dst, bool required) {
-      for (const auto& stem : readStrings(cfg, ex, key, "examples", required))
+      for (const auto& stem : readStrings(cfg, ex, key, "examples", required)) {
+        // A stem names files inside the task folder; "../task_001/q00" would score another
+        // task's example under this task's targets.
+        if (stem.empty() || stem == "." || stem == ".." || stem.find_first_of("/\\") != std::string::npos) {
+          cfg.problem(ex[key], std::string("examples.") + key,
+                      "stem '" + stem + "' is not a file name stem; expected a name like q00 (no folders)");
+          continue;
+        }
         dst.push_back(exampleFiles(folder, split, out.id, stem));
+      }
     };
     fill("support", out.support, true);
     fill("query", out.query, true);

@@ -27,4 +27,18 @@ struct CheckReport {
 /// `progress` shows Progress with ETA.
 CheckReport check(const std::filesystem::path& dir, bool progress = false);
 
+/// Which part of a dataset check() looks at.
+struct CheckOptions {
+  bool progress = false;
+  std::vector<std::string> splits;     ///< only these splits (empty = every split)
+  std::size_t max_tasks_per_split = 0; ///< only the first N tasks of each split (0 = all)
+};
+CheckReport check(const std::filesystem::path& dir, const CheckOptions& options);
+
+/// What `eval` and `compare` call before scoring: check() over the tasks they will use, and
+/// InputError naming the dataset, the number of problems and the first one if any is found
+/// (a label with o1 = o2, an unknown object, a grasp outside the image, an image of the wrong
+/// size, ...), since scoring such data gives plausible wrong figures. `what` names the caller.
+void requireValid(const std::filesystem::path& dir, const CheckOptions& options, const std::string& what);
+
 }  // namespace fewgrasp::dataset
