@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "fewgrasp/pipeline/yaml_number.h"
+
 namespace fewgrasp::dataset::detail {
 namespace {
 
@@ -51,14 +53,9 @@ std::optional<double> readDouble(YamlConfig& cfg, const YAML::Node& map, const s
                                  bool required) {
   const auto n = present(cfg, map, key, path, required, "a number");
   if (!n) return std::nullopt;
-  if (n->IsScalar()) {
-    const std::string s = n->Scalar();
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (!s.empty() && !errno && *end == '\0' && std::isfinite(v)) return v;
-  }
-  cfg.problem(*n, join(path, key), "value " + shown(*n) + " is not a number; expected a finite number");
+  double v;
+  if (n->IsScalar() && parseNumber(n->Scalar(), v) && std::isfinite(v)) return v;
+  cfg.problem(*n, join(path, key), "value " + shown(*n) + " is not a finite number; expected a finite number");
   return std::nullopt;
 }
 
@@ -106,9 +103,8 @@ std::optional<std::vector<double>> readNumbers(YamlConfig& cfg, const YAML::Node
   if (n->IsSequence() && n->size() == count) {
     for (const auto& item : *n) {
       if (!item.IsScalar()) break;
-      char* end = nullptr;
-      const double v = std::strtod(item.Scalar().c_str(), &end);
-      if (item.Scalar().empty() || *end != '\0' || !std::isfinite(v)) break;
+      double v;
+      if (!parseNumber(item.Scalar(), v) || !std::isfinite(v)) break;
       out.push_back(v);
     }
     if (out.size() == count) return out;

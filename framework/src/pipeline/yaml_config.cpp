@@ -5,6 +5,9 @@
 #include <sstream>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/pipeline/yaml_number.h"
+#include "fewgrasp/plugin/number_check.h"
+#include "strict_yaml.h"
 
 namespace fs = std::filesystem;
 using fewgrasp::plugin::ParamSpec;
@@ -25,15 +28,6 @@ bool parseInt(const std::string& s, std::int64_t& out) {
   return true;
 }
 
-bool parseDouble(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (errno || *end != '\0') return false;
-  out = v;
-  return true;
-}
 
 bool parseBool(const YAML::Node& n, bool& out) {
   return YAML::convert<bool>::decode(n, out);
@@ -48,9 +42,21 @@ std::string show(const YAML::Node& n) {
 
 }  // namespace
 
+bool parseNumber(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (errno || *end != '\0') return false;
+  out = v;
+  return true;
+}
+
 YamlConfig YamlConfig::parse(const std::string& text, const fs::path& file) {
   try {
-    return YamlConfig(YAML::Load(text), file);
+    YAML::Node root = YAML::Load(text);
+    if (auto problems = strictnessProblems(text, file); !problems.empty()) throw ValidationError(std::move(problems));
+    return YamlConfig(std::move(root), file);
   } catch (const YAML::Exception& e) {
     Diagnostic d;
     d.file = file;
@@ -120,18 +126,16 @@ plugin::Params YamlConfig::readParams(const plugin::ParamSchema& schema, const Y
       problem(at, key, "value " + show(at) + " " + what + "; expected " + spec.expectation());
     };
     auto inRange = [&](const YAML::Node& at, double x) {
-      if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
-        bad(at, "is out of range");
-        return false;
-      }
-      return true;
+      const std::string why = plugin::numberProblem(spec, x);
+      if (!why.empty()) bad(at, why);
+      return why.empty();
     };
     auto scalarInt = [&](const YAML::Node& at, std::int64_t& out) {
       if (!at.IsScalar() || !parseInt(at.Scalar(), out)) { bad(at, "is not an integer"); return false; }
       return inRange(at, double(out));
     };
     auto scalarDouble = [&](const YAML::Node& at, double& out) {
-      if (!at.IsScalar() || !parseDouble(at.Scalar(), out)) { bad(at, "is not a number"); return false; }
+      if (!at.IsScalar() || !parseNumber(at.Scalar(), out)) { bad(at, "is not a number"); return false; }
       return inRange(at, out);
     };
     auto scalarString = [&](const YAML::Node& at, std::string& out) {

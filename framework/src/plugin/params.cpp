@@ -1,4 +1,5 @@
 #include "fewgrasp/plugin/params.h"
+#include "fewgrasp/plugin/number_check.h"
 
 #include <cmath>
 #include <sstream>
@@ -62,6 +63,12 @@ std::string ParamSpec::expectation() const {
     s << "}";
   }
   return s.str();
+}
+
+std::string numberProblem(const ParamSpec& spec, double x) {
+  if (!std::isfinite(x)) return "is not a finite number";
+  if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) return "is out of range";
+  return {};
 }
 
 ParamSpec& ParamSchema::add(ParamSpec spec) {
