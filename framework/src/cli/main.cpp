@@ -1,6 +1,9 @@
 // The `fewgrasp` program: global options, then whichever subcommands registered themselves.
+#include <cxxabi.h>
+
 #include <algorithm>
 #include <iostream>
+#include <typeinfo>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -56,6 +59,12 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "fewgrasp: error: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    // A plugin may throw anything; say so rather than abort.
+    const std::type_info* t = abi::__cxa_current_exception_type();
+    std::cerr << "fewgrasp: error: an exception of type " << (t ? t->name() : "unknown")
+              << " that is not a std::exception (thrown by a plugin?)\n";
     return 1;
   }
   return 0;

@@ -16,7 +16,13 @@ void listPlugins() {
     std::cout << std::setw(10) << plugin::toString(e->registration.kind) << std::setw(22) << e->registration.name
               << std::setw(10) << e->registration.version << e->library.string() << "\n"
               << std::setw(32) << "" << e->registration.description << "\n";
-  std::cout << entries.size() << " plugin(s); search path:";
+  // Skipped libraries are listed, not fatal: the reason says what to fix.
+  for (const auto& b : r.broken())
+    std::cout << std::setw(10) << "BROKEN" << std::setw(22) << "-" << std::setw(10) << "-" << b.library.string() << "\n"
+              << std::setw(32) << "" << b.reason << "\n";
+  std::cout << entries.size() << " plugin(s)";
+  if (!r.broken().empty()) std::cout << ", " << r.broken().size() << " broken librar" << (r.broken().size() == 1 ? "y" : "ies");
+  std::cout << "; search path:";
   for (const auto& p : r.searchPath()) std::cout << " " << p.string();
   std::cout << "\n";
 }
@@ -47,7 +53,8 @@ void showPlugin(const std::string& name) {
 void addPluginsCommand(CLI::App& app, const GlobalOptions&) {
   auto* cmd = app.add_subcommand("plugins", "List the plugins found, or show one plugin's parameters");
   cmd->require_subcommand(1);
-  auto* list = cmd->add_subcommand("list", "Each plugin with kind, version and library path");
+  auto* list = cmd->add_subcommand(
+      "list", "Each plugin with kind, version and library path; libraries that could not be used as BROKEN with the reason");
   list->callback(listPlugins);
   auto* show = cmd->add_subcommand("show", "One plugin's description and parameters with defaults and docs");
   auto name = std::make_shared<std::string>();
