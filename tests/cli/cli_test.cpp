@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "cli_runner.h"
@@ -69,4 +70,40 @@ TEST(Cli, CheckValidatesWithoutRunning) {
 
 TEST(Cli, UnknownSubcommandFails) {
   EXPECT_NE(run("frobnicate").exit_code, 0);
+}
+
+// One bad library in the search path once stopped every command, `plugins list` included.
+TEST(Cli, BrokenPluginLibraryIsListedAndSkippedAndOnlyAPipelineNeedingItFails) {
+  const std::string fixtures = std::string(FEWGRASP_BINARY_DIR) + "/test-plugins/";
+  const char* before = std::getenv("FEWGRASP_PLUGIN_PATH");
+  const std::string saved = before ? before : "";
+  setenv("FEWGRASP_PLUGIN_PATH", (fixtures + "good:" + fixtures + "no_entry:" + fixtures + "entry_throws_foreign").c_str(), 1);
+  const CliRun list = run("plugins list");
+  const CliRun good = run("run --check " + kData + "good.yaml");
+  const CliRun missing = run("run --check " + kData + "missing_plugin.yaml");
+  setenv("FEWGRASP_PLUGIN_PATH", saved.c_str(), 1);
+  EXPECT_EQ(list.exit_code, 0) << list.output;
+  EXPECT_THAT(list.output, ::testing::ContainsRegex("policy +test_colour +0\\.1\\.0"));
+  EXPECT_THAT(list.output, ::testing::ContainsRegex("BROKEN .*libfixture_no_entry\\.so"));
+  EXPECT_THAT(list.output, HasSubstr("not a fewgrasp plugin"));
+  EXPECT_THAT(list.output, HasSubstr("fixture::RegistrationFailed, which is not a std::exception"));
+  EXPECT_THAT(list.output, HasSubstr("2 broken libraries"));
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.output, HasSubstr("2 plugin libraries were skipped"));
+}
+
+TEST(Cli, PlanRefusesNegativeSeedZeroWidthAndNonFiniteNumbers) {
+  const CliRun seed = run("plan --seed -1 --out /nonexistent/x");
+  EXPECT_NE(seed.exit_code, 0);
+  EXPECT_THAT(seed.output, HasSubstr("--seed"));
+  const CliRun timeout = run("plan --timeout nan --out /nonexistent/x");
+  EXPECT_NE(timeout.exit_code, 0);
+  EXPECT_THAT(timeout.output, HasSubstr("value nan is not a finite number"));
+  const CliRun grasp = run("plan --empty-scene --grasp 0.4,0.0,0.1,0,inf --out /nonexistent/x");
+  EXPECT_NE(grasp.exit_code, 0);
+  EXPECT_THAT(grasp.output, HasSubstr("value inf is not a finite number"));
+  const CliRun width = run("plan --empty-scene --grasp 0.4,0.0,0.1,0,0 --out /nonexistent/x");
+  EXPECT_EQ(width.exit_code, 1);
+  EXPECT_THAT(width.output, HasSubstr("--grasp: width 0.000000 m; expected > 0 m"));
 }

@@ -228,6 +228,9 @@ void runSingle(const PlanOptions& o) {
     req.grasp.position = {o.grasp[0], o.grasp[1], o.grasp[2]};
     req.grasp.yaw_rad = o.grasp[3] * M_PI / 180.0;
     req.grasp.width_m = o.grasp[4];
+    if (!(req.grasp.width_m > 0))
+      throw InputError("--grasp: width " + std::to_string(req.grasp.width_m) +
+                       " m; expected > 0 m (the object's width between the fingers)");
   } else if (!scene.boxes.empty()) {
     req.grasp = planning::graspAcross(scene.boxes[0]);
   } else {
@@ -405,6 +408,16 @@ void runBenchmark(const PlanOptions& o) {
   writeTextAtomically(out / "planning_benchmark.md", t.str());
 }
 
+/// Refuses NaN and infinity: CLI11 reads both as doubles, and NaN passes every range check.
+const CLI::Validator kFinite(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end != text.c_str() && *end == '\0' && !std::isfinite(v)) return "value " + text + " is not a finite number";
+      return "";
+    },
+    "FINITE");
+
 void addPlanCommand(CLI::App& app, const GlobalOptions&) {
   auto o = std::make_shared<PlanOptions>();
   auto* cmd = app.add_subcommand(
@@ -413,15 +426,16 @@ void addPlanCommand(CLI::App& app, const GlobalOptions&) {
       "cluttered scene and draw it, or benchmark planning with --benchmark N");
   cmd->add_option("--robot", o->robot, "Robot YAML")->capture_default_str();
   cmd->add_option("--planner", o->planner, "OMPL geometric planner by class name")->capture_default_str();
-  cmd->add_option("--timeout", o->timeout, "Seconds per joint-space leg")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", o->timeout, "Seconds per joint-space leg")->capture_default_str()->check(kFinite)->check(CLI::PositiveNumber);
   cmd->add_option("--resolution", o->resolution, "OMPL validity checking resolution (fraction of the space extent)")
-      ->capture_default_str()->check(CLI::Range(1e-6, 1.0));
+      ->capture_default_str()->check(kFinite)->check(CLI::Range(1e-6, 1.0));
   cmd->add_flag("--no-simplify", o->no_simplify, "Skip simplifySolution");
-  cmd->add_option("--approach-height", o->approach_height, "Pre-grasp height above the grasp (m)")->capture_default_str();
-  cmd->add_option("--padding", o->padding, "Inflate robot shapes by this (m)")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Scene seed (benchmark: seed of all scenes)")->capture_default_str();
+  cmd->add_option("--approach-height", o->approach_height, "Pre-grasp height above the grasp (m)")->capture_default_str()->check(kFinite);
+  cmd->add_option("--padding", o->padding, "Inflate robot shapes by this (m)")->capture_default_str()->check(kFinite);
+  // CLI11 reads "-1" into an unsigned seed as 2^64-1; refuse it rather than plan another scene.
+  cmd->add_option("--seed", o->seed, "Scene seed (benchmark: seed of all scenes)")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--grasp", o->grasp, "Grasp x y z yaw_deg width (m, deg); default: across the scene's first box")
-      ->expected(5)->delimiter(',');
+      ->expected(5)->delimiter(',')->check(kFinite);
   cmd->add_flag("--empty-scene", o->empty_scene, "No boxes on the table");
   cmd->add_option("--benchmark", o->benchmark, "Benchmark N queries: success, time median and p95, dense validation")
       ->check(CLI::NonNegativeNumber);
