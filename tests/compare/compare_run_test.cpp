@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/error.h"
 #include "fewgrasp/dataset/generator.h"
 #include "fewgrasp/evaluation/compare_config.h"
 #include "fewgrasp/evaluation/compare_run.h"
@@ -85,6 +86,34 @@ TEST_F(CompareEndToEnd, SameConfigAndSeedGiveTheSameResults) {
         EXPECT_DOUBLE_EQ(a.examples[i].predictions[br]->angle_deg, b.examples[i].predictions[br]->angle_deg);
       }
     }
+}
+
+// compare once scored corrupt labels without complaint (here an angle of -400 degrees).
+TEST_F(CompareEndToEnd, DatasetWhoseCheckFailsIsRefusedBeforeScoring) {
+  static const plugin::Registry registry({fs::path(FEWGRASP_BINARY_DIR) / "lib" / "fewgrasp" / "plugins"});
+  const fs::path damaged = root() / "damaged";
+  fs::copy(root() / "tiny", damaged, fs::copy_options::recursive);
+  fs::path label;
+  for (const auto& e : fs::recursive_directory_iterator(damaged / "test1"))
+    if (e.path().filename().string().rfind("q00_label.yaml") != std::string::npos) { label = e.path(); break; }
+  ASSERT_FALSE(label.empty());
+  std::string text = readTextFile(label);
+  const auto a = text.find("angle: ");
+  ASSERT_NE(a, std::string::npos);
+  text.replace(a, text.find(',', a) - a, "angle: -400.00");
+  std::ofstream(label, std::ios::binary) << text;
+  const fs::path f = root() / "damaged.yaml";
+  std::ofstream(f) << "name: damaged\ndataset: damaged\nsplits: [test1]\nshots: [1]\nseed: 3\npolicies:\n"
+                   << "  - label: Matching\n    plugin: template_match\n    params: { rotations: 8 }\n"
+                   << "    decoder: { plugin: quality_peaks, params: { max_grasps: 2 } }\n";
+  try {
+    runComparison(loadCompareConfig(f, registry), registry, 0);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("dataset check found"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("angle -400.00 is out of range"), std::string::npos) << msg;
+  }
 }
 
 }  // namespace

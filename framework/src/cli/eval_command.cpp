@@ -15,6 +15,7 @@
 #include "fewgrasp/core/csv.h"
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/progress.h"
+#include "fewgrasp/dataset/check.h"
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/evaluation/table.h"
 #include "fewgrasp/evaluation/task_evaluation.h"
@@ -123,6 +124,11 @@ void runEval(const EvalOptions& o) {
               << " tasks\n";
     return;
   }
+  // The labels are read through dataset check's validation: corrupt data scores plausibly.
+  dataset::CheckOptions check;
+  check.splits = splits;
+  check.max_tasks_per_split = std::size_t(max_tasks);
+  dataset::requireValid(ep.path("dataset"), check, "eval");
   std::shared_ptr<Decoder> dec;
   if (decoder) dec = registry().create<Decoder>(decoder->plugin, decoder->params);
 

@@ -1,5 +1,6 @@
 #include "fewgrasp/evaluation/compare_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <map>
@@ -12,6 +13,7 @@
 #include "fewgrasp/core/csv.h"
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/progress.h"
+#include "fewgrasp/dataset/check.h"
 #include "fewgrasp/decoder/decoder.h"
 #include "fewgrasp/evaluation/compare_figure.h"
 #include "fewgrasp/evaluation/compare_single_object.h"
@@ -170,6 +172,11 @@ ComparisonResult runComparison(const CompareConfig& config, const plugin::Regist
       throw InputError(config.file.string() + ": splits: dataset '" + config.dataset.string() + "' has no split '" +
                        split + "'");
   const int max_tasks = max_tasks_override > 0 ? max_tasks_override : config.max_tasks;
+  // The labels are read through dataset check's validation: corrupt data scores plausibly.
+  dataset::CheckOptions check;
+  check.splits = config.splits;
+  check.max_tasks_per_split = std::size_t(std::max(max_tasks, 0));
+  dataset::requireValid(config.dataset, check, "compare");
 
   std::vector<Method> methods;
   for (const ComparedPolicy& cp : config.policies) {
