@@ -155,6 +155,21 @@ TEST(Generate, RefusesANonEmptyOutputFolder) {
   EXPECT_THROW(generate(dataset_test::smallConfig(), dataset_test::smallDataset(), false), InputError);
 }
 
+// A generation is written beside its place and renamed when complete: until then (and for
+// ever, if it is killed) there is no folder at the place for check to call clean or for a
+// regeneration to refuse.
+TEST(Generate, WritesBesideItsPlaceAndLeavesNoStagingFolder) {
+  auto c = dataset_test::smallConfig();
+  c.splits.resize(1);
+  c.splits[0].tasks = 1;
+  const fs::path parent = dataset_test::tempFolder("staged_generation");
+  generate(c, parent / "ds", false);
+  EXPECT_TRUE(fs::exists(parent / "ds" / "dataset.yaml"));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(parent)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"ds"});
+}
+
 TEST(Generate, PngsAreRgb8AndDepth16InMillimetres) {
   const Dataset d = Dataset::open(dataset_test::smallDataset());
   const Example& e = d.tasks("train")[0].training[0];

@@ -60,6 +60,27 @@ TEST(Pipeline, MissingPluginListsAvailableNamesAndMissingSection) {
   EXPECT_THAT(msg, HasSubstr("executor: missing required section 'executor'"));
 }
 
+TEST(Pipeline, DuplicateKeysAreRefusedBeforeTheFirstOneCanWin) {
+  const std::string msg = problemsOf("duplicate_key.yaml");
+  EXPECT_THAT(msg, HasSubstr("duplicate_key.yaml:13:1: executor: duplicate key 'executor' (first at line 11)"));
+  EXPECT_THAT(msg, HasSubstr("duplicate_key.yaml:6:36: scene.params.size: duplicate key 'size' (first at line 6)"));
+}
+
+TEST(Pipeline, NanParameterIsRefusedAtValidationNamingTheKey) {
+  const fs::path f = fs::temp_directory_path() / "fewgrasp_pipeline_nan.yaml";
+  std::string text = readTextFile(kData / "good.yaml");
+  text.replace(text.find("  plugin: test_colour\n"), 21, "  plugin: test_colour\n  params: {sharpness: nan}\n");
+  writeTextAtomically(f, text);
+  std::string msg = "(valid)";
+  try {
+    loadPipeline(f, registry());
+  } catch (const ValidationError& e) {
+    msg = e.what();
+  }
+  fs::remove(f);
+  EXPECT_THAT(msg, HasSubstr("policy.params.sharpness: value 'nan' is not a finite number; expected double in [0.001, 1]"));
+}
+
 TEST(Pipeline, SyntaxErrorNamesFileAndLine) {
   EXPECT_THAT(problemsOf("syntax_error.yaml"), HasSubstr("syntax_error.yaml:"));
   EXPECT_THAT(problemsOf("syntax_error.yaml"), HasSubstr("YAML syntax error"));
@@ -116,6 +137,47 @@ TEST(Pipeline, SameSeedSameResults) {
   s.seed = 4;
   EXPECT_NE(readTextFile(runPipeline(s, registry()).results_csv), a);
   fs::remove_all(s.output);
+}
+
+TEST(Pipeline, ARunReplacesTheEarlierOutputOnlyWhenCompleteAndKeepsItAsPrevious) {
+  PipelineSpec s = loadPipeline(kData / "good.yaml", registry());
+  const fs::path root = fs::temp_directory_path() / "fewgrasp_pipeline_staged";
+  fs::remove_all(root);
+  s.output = root / "out";
+  runPipeline(s, registry());
+  writeTextAtomically(s.output / "figures" / "from_the_first_run.png", "x");
+  const PipelineResult second = runPipeline(s, registry());
+  EXPECT_EQ(second.report_markdown, fs::absolute(s.output) / "report.md");
+  EXPECT_TRUE(fs::exists(second.report_markdown));
+  EXPECT_FALSE(fs::exists(s.output / "figures" / "from_the_first_run.png"));  // not mixed into the new run
+  EXPECT_TRUE(fs::exists(root / "out.previous" / "figures" / "from_the_first_run.png"));  // nor deleted
+  int staging = 0;
+  for (const auto& e : fs::directory_iterator(root)) staging += e.path().filename().string().find(".partial-") != std::string::npos;
+  EXPECT_EQ(staging, 0);
+  // A folder holding something else is not a run's output: refused before any episode runs.
+  writeTextAtomically(root / "mine" / "notes.txt", "precious");
+  s.output = root / "mine";
+  EXPECT_THROW(runPipeline(s, registry()), InputError);
+  EXPECT_EQ(readTextFile(root / "mine" / "notes.txt"), "precious");
+  fs::remove_all(root);
+}
+
+TEST(Pipeline, OutputThatIsThePipelinesOwnFolderIsRefusedAtValidation) {
+  for (const std::string out : {"\"\"", ".", "./"}) {
+    const fs::path f = fs::temp_directory_path() / "fewgrasp_pipeline_own_folder.yaml";
+    std::string text = readTextFile(kData / "good.yaml");
+    text.replace(text.find("output: out/discs"), 17, "output: " + out);
+    writeTextAtomically(f, text);
+    std::string msg = "(valid)";
+    try {
+      loadPipeline(f, registry());
+    } catch (const ValidationError& e) {
+      msg = e.what();
+    }
+    fs::remove(f);
+    EXPECT_THAT(msg, HasSubstr(":3:9: output: value "));
+    EXPECT_THAT(msg, HasSubstr("is the pipeline's own folder"));
+  }
 }
 
 TEST(Pipeline, AskingForMoreEpisodesThanTheSceneHasIsAnError) {

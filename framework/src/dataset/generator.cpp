@@ -9,6 +9,7 @@
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/progress.h"
+#include "fewgrasp/core/staged_folder.h"
 #include "format.h"
 
 namespace fs = std::filesystem;
@@ -81,13 +82,15 @@ Example writeExample(const ExampleData& e, const fs::path& folder, const std::st
   return files;
 }
 
-GenerationSummary generate(const world::WorldConfig& config, const fs::path& out, bool progress) {
+GenerationSummary generate(const world::WorldConfig& config, const fs::path& final_out, bool progress) {
   const auto start = std::chrono::steady_clock::now();
-  if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
-    throw InputError(out.string() + ": output folder exists and is not empty; expected a new or empty folder");
+  StagedFolder::requireReplaceable(final_out, StagedFolder::Replace::OnlyEmpty);
   const world::WorldPlan plan = world::WorldPlan::make(config);
   const world::Renderer renderer(config.camera);
-  fs::create_directories(out);
+  // Written under a temporary name and renamed when complete: a killed generation leaves no
+  // folder at `final_out` that check could call clean or that a regeneration would refuse.
+  StagedFolder staged(final_out, StagedFolder::Replace::OnlyEmpty);
+  const fs::path& out = staged.path();
   writeTextAtomically(out / detail::kObjectsFile, detail::objectsYaml(*plan.catalogue));
   writeTextAtomically(out / detail::kGenerationFile, config.toYaml());
 
@@ -148,6 +151,7 @@ GenerationSummary generate(const world::WorldConfig& config, const fs::path& out
   info.camera = config.camera;
   // Written last: a folder without dataset.yaml is an unfinished generation.
   writeTextAtomically(out / detail::kDatasetFile, detail::datasetYaml(info, counts));
+  staged.commit();
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return sum;
 }

@@ -7,6 +7,7 @@
 
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/csv.h"
+#include "fewgrasp/core/staged_folder.h"
 #include "fewgrasp/pipeline/yaml_config.h"
 #include "fewgrasp/scene/scene_source.h"
 
@@ -98,6 +99,12 @@ PipelineSpec loadPipeline(const fs::path& file, const plugin::Registry& registry
   // Without 'output', results go to out/<name> beside the pipeline file.
   spec.output = cfg.root()["output"].IsDefined() && p.has("output") ? p.path("output")
                                                                      : cfg.folder() / "out" / spec.name;
+  // "" (or ".") would make the pipeline's own folder the run's output, replaced by each run.
+  auto asFolder = [](const fs::path& f) { return (f / "").lexically_normal(); };
+  if (const YAML::Node o = cfg.root()["output"];
+      o.IsDefined() && o.IsScalar() && asFolder(spec.output) == asFolder(cfg.folder()))
+    cfg.problem(o, "output", "value '" + o.Scalar() + "' is the pipeline's own folder; expected a folder for the run's "
+                             "results, such as out/" + (spec.name.empty() ? std::string("run") : spec.name));
   if (p.has("episodes") && p.get<std::int64_t>("episodes") > 0)
     spec.episodes = std::size_t(p.get<std::int64_t>("episodes"));
 
@@ -129,7 +136,10 @@ PipelineResult runPipeline(const PipelineSpec& spec, const plugin::Registry& reg
     throw InputError(spec.file.string() + ": episodes: " + std::to_string(n) + " asked for, but scene '" +
                      spec.scene.plugin + "' has " + std::to_string(available));
 
-  Report report(spec.output);
+  // This run's files go to a fresh folder beside spec.output, renamed into place at the end:
+  // a killed run leaves the earlier report and its figures as they were.
+  StagedFolder folder(spec.output, StagedFolder::Replace::EarlierRun);
+  Report report(folder.path());
   PipelineResult result;
   spdlog::info("pipeline '{}': {} episode(s), scene {}, policy {}, decoder {}, executor {}{}", spec.name, n,
                spec.scene.plugin, spec.policy.plugin, spec.decoder.plugin, spec.executor.plugin,
@@ -169,8 +179,7 @@ PipelineResult runPipeline(const PipelineSpec& spec, const plugin::Registry& reg
     }
     csv << "," << csvField(e.message) << "\n";
   }
-  result.results_csv = spec.output / "results.csv";
-  writeTextAtomically(result.results_csv, csv.str());
+  writeTextAtomically(folder.path() / "results.csv", csv.str());
 
   std::ostringstream md;
   md << "# " << spec.name << "\n\n"
@@ -181,7 +190,7 @@ PipelineResult runPipeline(const PipelineSpec& spec, const plugin::Registry& reg
   if (planner) md << "| planner | " << planner->describe() << " |\n";
   md << "\n**Episodes: " << result.successes() << "/" << result.episodes.size() << " succeeded.**\n\n";
   result.summary = report.summary();
-  result.figures = report.figures();
+  for (const auto& f : report.figures()) result.figures.push_back(folder.finalName(f));
   if (!result.summary.empty()) {
     md << "| summary | value |\n|---|---|\n";
     for (const auto& [k, v] : result.summary) md << "| " << k << " | " << v << " |\n";
@@ -204,10 +213,12 @@ PipelineResult runPipeline(const PipelineSpec& spec, const plugin::Registry& reg
   if (!report.figures().empty()) {
     md << "\n## Figures\n\n";
     for (const auto& f : report.figures())
-      md << "![" << f.stem().string() << "](" << fs::relative(f, spec.output).string() << ")\n";
+      md << "![" << f.stem().string() << "](" << f.lexically_relative(folder.path()).string() << ")\n";
   }
-  result.report_markdown = spec.output / "report.md";
-  writeTextAtomically(result.report_markdown, md.str());
+  writeTextAtomically(folder.path() / "report.md", md.str());
+  folder.commit();
+  result.results_csv = folder.finalName(folder.path() / "results.csv");
+  result.report_markdown = folder.finalName(folder.path() / "report.md");
   return result;
 }
 
