@@ -8,12 +8,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <torch/serialize.h>
 
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/learning/checkpoint.h"
 #include "fewgrasp/learning/lr_schedule.h"
 #include "fewgrasp/learning/loss_curve.h"
 #include "fewgrasp/learning/tensor.h"
+#include "fewgrasp/learning/training_guard.h"
 #include "fewgrasp/learning/weight_average.h"
 
 namespace fs = std::filesystem;
@@ -129,6 +131,127 @@ TEST(Checkpoint, NonCheckpointFileIsAnInputErrorNamingTheFile) {
   { std::ofstream(file) << "hello"; }
   EXPECT_THAT(expectThrowMessage([&] { loadCheckpoint(file); }), HasSubstr(file.string()));
   EXPECT_THAT(expectThrowMessage([&] { loadCheckpoint(scratch("absent.pt")); }), HasSubstr("does not exist"));
+}
+
+namespace {
+std::string bytesOf(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+void writeBytes(const fs::path& f, const std::string& b) { std::ofstream(f, std::ios::binary) << b; }
+}  // namespace
+
+// A flipped bit in the tensor data once loaded silently; the checksum catches it.
+TEST(Checkpoint, FlippedBitInTensorDataIsRefusedNamingTheFile) {
+  Checkpoint c;
+  c.metadata = {{"backbone", "compact"}};
+  c.tensors = {{"w", torch::full({64}, 1234.5f)}};
+  const fs::path file = scratch("bit_flip.pt");
+  saveCheckpoint(file, c);
+  EXPECT_TRUE(hasContentChecksum(file));
+  std::string bytes = bytesOf(file);
+  const float v = 1234.5f;
+  const std::string pattern(reinterpret_cast<const char*>(&v), sizeof v);
+  const auto at = bytes.find(pattern + pattern);
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 4 * 10] ^= 0x01;  // the lowest mantissa bit of element 10: still finite
+  writeBytes(file, bytes);
+  EXPECT_THAT(expectThrowMessage([&] { loadCheckpoint(file); }),
+              AllOf(HasSubstr(file.string()), HasSubstr("does not match its checksum"), HasSubstr("damaged")));
+}
+
+TEST(Checkpoint, NonFiniteWeightsAreRefusedNamingFileAndTensor) {
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    Checkpoint c;
+    torch::Tensor w = torch::zeros({3, 3});
+    w[1][2] = bad;
+    c.tensors = {{"ok", torch::ones({2})}, {"head.weight", w}};
+    const fs::path file = scratch("non_finite.pt");
+    saveCheckpoint(file, c);
+    EXPECT_THAT(expectThrowMessage([&] { loadCheckpoint(file); }),
+                AllOf(HasSubstr(file.string()), HasSubstr("tensor 'head.weight' holds 1 NaN or infinite value of 9")));
+  }
+}
+
+// Files written before the checksum (the shipped models among them) still load; their weights
+// are still checked for NaN and infinity.
+TEST(Checkpoint, LegacyFileWithoutChecksumLoadsAndIsStillCheckedForNan) {
+  auto writeLegacy = [](const fs::path& file, const torch::Tensor& w) {
+    torch::serialize::OutputArchive a;
+    a.write("fewgrasp_checkpoint", c10::IValue(std::int64_t(1)));
+    a.write("t0", w);
+    c10::List<std::string> names({"w"}), keys({"backbone"}), values({"compact"});
+    a.write("tensor_names", c10::IValue(names));
+    a.write("meta_keys", c10::IValue(keys));
+    a.write("meta_values", c10::IValue(values));
+    a.save_to(file.string());
+  };
+  const fs::path file = scratch("legacy.pt");
+  writeLegacy(file, torch::ones({4}));
+  EXPECT_FALSE(hasContentChecksum(file));
+  EXPECT_EQ(loadCheckpoint(file).meta("backbone"), "compact");
+  writeLegacy(file, torch::full({4}, std::numeric_limits<float>::quiet_NaN()));
+  EXPECT_THAT(expectThrowMessage([&] { loadCheckpoint(file); }), HasSubstr("NaN or infinite"));
+  for (const char* shipped : {"plugins/policy/igml/models/igml_p.pt", "plugins/policy/igml/models/igml_pn.pt",
+                              "plugins/policy/grconvnet/models/grconvnet.pt"})
+    EXPECT_NO_THROW(loadCheckpoint(fs::path(FEWGRASP_SOURCE_DIR) / shipped)) << shipped;
+}
+
+// A readable archive with the magic entry but damaged contents failed inside torch with a
+// message that did not name the file.
+TEST(Checkpoint, DamagedEntriesAreAnInputErrorNamingTheFile) {
+  const fs::path file = scratch("no_names.pt");
+  {
+    torch::serialize::OutputArchive a;
+    a.write("fewgrasp_checkpoint", c10::IValue(std::int64_t(1)));
+    a.save_to(file.string());
+  }
+  EXPECT_THAT(expectThrowMessage([&] { loadCheckpoint(file); }), AllOf(HasSubstr(file.string()), HasSubstr("damaged checkpoint")));
+  {
+    torch::serialize::OutputArchive a;
+    a.write("fewgrasp_checkpoint", c10::IValue(std::int64_t(1)));
+    a.write("tensor_names", c10::IValue(std::int64_t(3)));  // not a list
+    a.write("meta_keys", c10::IValue(c10::List<std::string>()));
+    a.write("meta_values", c10::IValue(c10::List<std::string>()));
+    a.save_to(file.string());
+  }
+  EXPECT_THAT(expectThrowMessage([&] { loadCheckpoint(file); }), AllOf(HasSubstr(file.string()), HasSubstr("damaged checkpoint")));
+}
+
+TEST(TrainingGuard, NonFiniteLossOrGradientStopsNamingStepAndLastCheckpoint) {
+  EXPECT_NO_THROW(requireFiniteLoss(0.5, "the meta loss", 3, "out/last.pt", 2));
+  try {
+    requireFiniteLoss(std::nan(""), "the meta loss", 17, "out/last.pt", 15);
+    FAIL() << "expected TrainingDiverged";
+  } catch (const TrainingDiverged& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("training diverged at step 17: the meta loss is nan"),
+                                HasSubstr("Last finite checkpoint: out/last.pt (step 15)")));
+  }
+  std::vector<torch::Tensor> grads = {torch::ones({2}), torch::Tensor(), torch::full({2}, INFINITY)};
+  try {
+    requireFiniteGradients(grads, 4, {}, 0);
+    FAIL() << "expected TrainingDiverged";
+  } catch (const TrainingDiverged& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("at step 4: the gradient of parameter 2"), HasSubstr("No checkpoint was written")));
+  }
+}
+
+TEST(TrainingGuard, ResumeWithAChangedSettingNamesItUnlessAllowed) {
+  plugin::Params p({{"meta_lr", 0.0015}, {"steps", std::int64_t(100)}, {"progress_seconds", std::int64_t(10)}});
+  Checkpoint c;
+  c.metadata = settingsMetadata(p, 1, {"progress_seconds"});
+  EXPECT_EQ(c.metadata.count("setting.progress_seconds"), 0u);
+  EXPECT_NO_THROW(requireUnchangedSettings(c, "out/last.pt", settingsMetadata(p, 1, {"progress_seconds"}), false));
+  p.set("meta_lr", 0.5);
+  p.set("progress_seconds", std::int64_t(1));  // ignored: changes only the log
+  const auto now = settingsMetadata(p, 2, {"progress_seconds"});
+  EXPECT_THAT(expectThrowMessage([&] { requireUnchangedSettings(c, "out/last.pt", now, false); }),
+              AllOf(HasSubstr("out/last.pt: resuming would change training settings"),
+                    HasSubstr("setting.meta_lr = 0.5, last.pt has 0.0015"), HasSubstr("setting.seed = 2, last.pt has 1"),
+                    HasSubstr("--allow-changes"), ::testing::Not(HasSubstr("progress_seconds"))));
+  EXPECT_NO_THROW(requireUnchangedSettings(c, "out/last.pt", now, true));
+  // An older checkpoint without recorded settings is not compared.
+  EXPECT_NO_THROW(requireUnchangedSettings(Checkpoint{}, "out/last.pt", now, false));
 }
 
 TEST(LossCurve, CsvRoundTripKeepsUnmeasuredValuesEmpty) {

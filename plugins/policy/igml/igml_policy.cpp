@@ -76,6 +76,12 @@ std::map<std::string, std::string> IgmlPolicy::checkpointSignature() const { ret
 void IgmlPolicy::loadWeights(const std::filesystem::path& file) {
   const learning::Checkpoint c = learning::loadCheckpoint(file);
   learning::requireMetadata(c, file, checkpointSignature());
+  // IGML-P and IGML-PN share the architecture, so the signature alone accepts either's
+  // weights; the variant says which one was meta-trained (every trainer-written file has it).
+  const std::string own = variant_ == Variant::P ? "igml_p" : "igml_pn";
+  if (c.metadata.count("variant") && c.meta("variant") != own)
+    throw InputError(file.string() + ": checkpoint was meta-trained for " + c.meta("variant") + " but is loaded by " + own +
+                     "; use the " + c.meta("variant") + " plugin or a " + own + " checkpoint");
   learning::NamedTensors named = net_->named(theta_);
   learning::copyTensorsInto(c, file, named, {"adam.", "inner_rate.", "average."});
   rates_.clear();

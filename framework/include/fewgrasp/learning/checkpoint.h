@@ -27,12 +27,20 @@ struct Checkpoint {
   std::string meta(const std::string& key, const std::string& fallback = "") const;
 };
 
-/// Writes `checkpoint` to `path` atomically (temporary file, then rename).
+/// Writes `checkpoint` to `path` atomically (temporary file, then rename), with a content
+/// checksum over every tensor and metadata entry.
 void saveCheckpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
 
-/// Reads a checkpoint; throws InputError naming the file if it is missing or not a
-/// fewgrasp checkpoint.
+/// Reads a checkpoint; throws InputError naming the file if it is missing, not a fewgrasp
+/// checkpoint, damaged (unreadable entries, or content that does not match its checksum), or
+/// if any floating-point tensor holds NaN or infinity. A file without a checksum (written
+/// before 2026-12-18, like the shipped models) loads as a legacy file: everything but the
+/// checksum is checked. Which model a file is for is the caller's check (requireMetadata
+/// with the architecture and the model kind, e.g. IGML's `variant`).
 Checkpoint loadCheckpoint(const std::filesystem::path& path);
+
+/// Whether `path` carries a content checksum (false for legacy files and unreadable ones).
+bool hasContentChecksum(const std::filesystem::path& path);
 
 /// Throws InputError listing every key of `expected` whose metadata value differs, e.g.
 /// "model.pt: checkpoint has backbone = 'compact' but the configuration asks for 'resnet50_40'".
