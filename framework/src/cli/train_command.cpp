@@ -25,6 +25,7 @@ struct TrainOptions {
   std::string config;
   std::string output;
   bool resume = false;
+  bool allow_changes = false;
   int threads = 1;
   std::size_t max_steps = 0;
   bool check_only = false;
@@ -81,6 +82,7 @@ void runTrain(const TrainOptions& o) {
     throw InputError(o.config + ": no output folder: set 'output' in the file or pass --output");
   request.threads = o.threads;
   request.resume = o.resume;
+  request.allow_changes = o.allow_changes;
   request.max_steps = o.max_steps;
   if (o.check_only) {
     std::cout << o.config << ": valid training configuration for '" << name << "'\n";
@@ -103,6 +105,9 @@ void addTrainCommand(CLI::App& app, const GlobalOptions&) {
   cmd->add_option("CONFIG", o->config, "Training file (.yaml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--output", o->output, "Output folder (overrides the file's 'output')");
   cmd->add_flag("--resume", o->resume, "Continue from OUTPUT/last.pt if it exists");
+  cmd->add_flag("--allow-changes", o->allow_changes,
+                "With --resume: continue even if a setting that decides the weights (learning rate, steps, "
+                "seed, ...) differs from last.pt's; without it such a resume is refused, naming each change");
   cmd->add_option("--threads", o->threads, "Torch threads (1 while other heavy jobs run)")->check(CLI::Range(1, 64));
   cmd->add_option("--max-steps", o->max_steps, "Stop after this many steps in this run (smoke tests); 0 = as configured");
   cmd->add_flag("--check", o->check_only, "Validate the file and exit");

@@ -12,6 +12,7 @@
 #include "fewgrasp/dataset/augmentation.h"
 #include "fewgrasp/learning/loss_curve.h"
 #include "fewgrasp/learning/seed.h"
+#include "fewgrasp/learning/training_guard.h"
 #include "grconvnet_policy.h"
 #include "grconvnet_training.h"
 
@@ -96,8 +97,13 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
   torch::optim::Adam adam(net_->parameters(), torch::optim::AdamOptions(o.learning_rate.base));
   learning::LossCurve curve({"train_loss", "validation_success"});
   std::size_t step = 0;
+  // The settings that decide the weights, recorded in each checkpoint; a resume may not change
+  // them silently (older last.pt files lack them and are not compared).
+  const std::map<std::string, std::string> settings = learning::settingsMetadata(
+      request.params, request.seed, {"dataset", "checkpoint_every", "validate_every", "time_limit_minutes"});
   if (request.resume && std::filesystem::exists(last)) {
     const learning::Checkpoint c = loadCheckpoint(last);
+    learning::requireUnchangedSettings(c, last, settings, request.allow_changes);
     step = std::stoul(c.meta("step", "0"));
     learning::NamedTensors state = adamState(adam, *this, true);
     for (auto& [name, t] : state) {
@@ -124,6 +130,9 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       {"dataset_name", data.info().name}, {"seed", std::to_string(request.seed)},
       {"split", o.split}, {"batch_size", std::to_string(o.batch_size)},
       {"learning_rate", fmt(o.learning_rate.base)}};  // the schedule is in the config text
+  meta.insert(settings.begin(), settings.end());
+  std::size_t saved_step = step;  // step of the last checkpoint on disk
+  std::filesystem::path saved_path = step > 0 ? last : std::filesystem::path();
   const auto save = [&](const std::filesystem::path& file, bool with_optimiser) {
     meta["step"] = std::to_string(step);
     // Adam's moments travel in last.pt so that resume continues the optimiser; final.pt is
@@ -160,7 +169,12 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
       static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learning_rate.at(step));
     adam.zero_grad();
     torch::Tensor loss = trainingLoss(net_->forward(b.inputs), b.targets);
+    // Stop before a non-finite value reaches the weights: last.pt keeps the last finite step.
+    learning::requireFiniteLoss(loss.item<double>(), "the training loss", step + 1, saved_path, saved_step);
     loss.backward();
+    std::vector<torch::Tensor> grads;
+    for (const auto& p : net_->parameters()) grads.push_back(p.grad());
+    learning::requireFiniteGradients(grads, step + 1, saved_path, saved_step);
     adam.step();
     ++step;
     const double l = loss.item<double>();
@@ -174,7 +188,11 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
     }
     curve.add(double(step), {l, val});
     progress.update(done + 1, "loss " + fmt(running));
-    if (step % std::size_t(o.checkpoint_every) == 0) save(last, true);
+    if (step % std::size_t(o.checkpoint_every) == 0) {
+      save(last, true);
+      saved_step = step;
+      saved_path = last;
+    }
   }
   progress.finish("loss " + fmt(running));
   net_->eval();

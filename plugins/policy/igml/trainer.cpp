@@ -27,6 +27,7 @@
 #include "fewgrasp/learning/lr_schedule.h"
 #include "fewgrasp/learning/seed.h"
 #include "fewgrasp/learning/tensor.h"
+#include "fewgrasp/learning/training_guard.h"
 #include "fewgrasp/learning/weight_average.h"
 #include "igml_policy.h"
 
@@ -269,6 +270,14 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   meta["dataset_seed"] = std::to_string(ds.info().seed);
   meta["dataset_hash"] = fnv1a(readTextFile(ds.root() / "dataset.yaml") + readTextFile(ds.root() / "objects.yaml"));
   meta["commit"] = gitCommit(request.config_file.parent_path());
+  // What a resume must not change silently: the recorded settings that decide the weights
+  // (older last.pt files lack the "setting." entries; the others they have).
+  std::map<std::string, std::string> resume_keys =
+      learning::settingsMetadata(p, request.seed, {"dataset", "init_checkpoint", "progress_seconds", "prefetch",
+                                                   "log_every", "validate_every", "checkpoint_every"});
+  meta.insert(resume_keys.begin(), resume_keys.end());
+  for (const char* k : {"variant", "adapt", "inner_steps", "inner_lr", "adaptive_loss", "second_order", "seed", "dataset_hash"})
+    resume_keys[k] = meta[k];
 
   // Parameters θ (and learned rates) start fresh, from init_checkpoint, or from last.pt.
   theta_ = net_->initialWeights();
@@ -301,6 +310,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   if (request.resume && std::filesystem::exists(last_path)) {
     const auto c = learning::loadCheckpoint(last_path);
     learning::requireMetadata(c, last_path, checkpointSignature());
+    learning::requireUnchangedSettings(c, last_path, resume_keys, request.allow_changes);
     learning::NamedTensors named;
     for (std::size_t i = 0; i < params.size(); ++i) {
       named.emplace_back(i < theta_.size() ? net_->params()[i].name : "inner_rate." + std::to_string(i - theta_.size()),
@@ -438,6 +448,8 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   const int checkpoint_every = p.get<int>("checkpoint_every");
   const auto loop_start = std::chrono::steady_clock::now();
   double wait_seconds = 0;  // time the network waited for prefetched images
+  std::size_t saved_step = step;  // step of the last checkpoint on disk (the resumed one, if any)
+  std::filesystem::path saved_path = step > 0 ? last_path : std::filesystem::path();
   StepPrefetcher loader(loadStep, prefetch);
   if (step < steps_this_run) loader.request(step);
   while (step < steps_this_run) {
@@ -453,7 +465,11 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       loss = loss.defined() ? loss + tl.meta_loss : tl.meta_loss;
       adaptive += tl.adaptive_loss;
     }
+    // Stop before a non-finite value reaches the weights: last.pt keeps the last finite step.
+    learning::requireFiniteLoss(loss.item<double>(), "the meta loss", step + 1, saved_path, saved_step);
+    learning::requireFiniteLoss(adaptive, "the adaptive loss", step + 1, saved_path, saved_step);
     auto grads = torch::autograd::grad({loss}, params, {}, false, false, /*allow_unused=*/true);
+    learning::requireFiniteGradients(grads, step + 1, saved_path, saved_step);
     clipGradients(grads, grad_clip);
     adam.setLearningRate(meta_lr.at(step));
     adam.step(params, grads);
@@ -481,6 +497,8 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
     }
     if (step % checkpoint_every == 0 || step == steps_this_run) {
       saveCheckpoint(last_path, true, params);
+      saved_step = step;
+      saved_path = last_path;
       curve.writeCsv(csv_path);
       curve.writePng(png_path, meta["variant"] + " meta-training");
     }
@@ -515,8 +533,13 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   s.loss_png = png_path;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   char msg[200];
-  std::snprintf(msg, sizeof msg, "%zu/%zu steps; validation success %.1f%% on %zu held-out tasks", step, total_steps,
-                100.0 * last_val, val_tasks.size());
+  // A resume with no step left validates nothing: say so rather than print "nan%".
+  if (std::isnan(last_val))
+    std::snprintf(msg, sizeof msg, "%zu/%zu steps; no validation in this run (%zu step(s) trained)", step, total_steps,
+                  step - first_step);
+  else
+    std::snprintf(msg, sizeof msg, "%zu/%zu steps; validation success %.1f%% on %zu held-out tasks", step, total_steps,
+                  100.0 * last_val, val_tasks.size());
   s.message = msg;
   if (step >= total_steps && average.count() > 0)
     s.message += "; final.pt is the mean of " + std::to_string(average.count()) + " snapshots from step " +

@@ -23,6 +23,8 @@ struct TrainingRequest {
   std::uint64_t seed = 0;              ///< fixes initialisation and task sampling
   int threads = 1;                     ///< torch intra-op threads
   bool resume = false;                 ///< continue from output_dir/last.pt if present
+  /// Resume even if a setting that decides the weights differs from last.pt's (else an error).
+  bool allow_changes = false;
   /// Optional cap on outer steps for this invocation (0 = as configured); for smoke runs.
   std::size_t max_steps = 0;
 };

@@ -104,7 +104,9 @@ TEST(GrConvNetTraining, AdamStepsFitOneBatch) {
 // train() end to end on a tiny generated dataset: checkpoints, loss curve, resume.
 #include <filesystem>
 
+#include "fewgrasp/core/error.h"
 #include "fewgrasp/dataset/generator.h"
+#include "fewgrasp/learning/training_guard.h"
 #include "fewgrasp/world/world_config.h"
 
 namespace fewgrasp::grconvnet {
@@ -158,6 +160,30 @@ TEST(GrConvNetTraining, TrainsWritesCheckpointsAndResumes) {
   const learning::Checkpoint c = loaded.loadCheckpoint(s.final_checkpoint);
   EXPECT_EQ(c.meta("dataset_seed"), "7");
   EXPECT_EQ(c.meta("step"), "4");
+
+  // A resume may not silently change a setting that decides the weights.
+  req.params.set("batch_size", std::int64_t(3));
+  GrConvNetPolicy changed(p);
+  try {
+    changed.train(req);
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("setting.batch_size = 3, last.pt has 2"), std::string::npos) << e.what();
+  }
+
+  // A learning rate that overflows the weights stops the run, naming the step; no final.pt.
+  req.params.set("batch_size", std::int64_t(2));
+  req.params.set("learning_rate", 1e30);
+  req.resume = false;
+  req.output_dir = root / "diverge";
+  GrConvNetPolicy diverging(p);
+  try {
+    diverging.train(req);
+    ADD_FAILURE() << "expected TrainingDiverged";
+  } catch (const learning::TrainingDiverged& e) {
+    EXPECT_NE(std::string(e.what()).find("training diverged at step "), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root / "diverge" / "final.pt"));
   fs::remove_all(root);
 }
 

@@ -11,6 +11,7 @@
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/dataset/generator.h"
 #include "fewgrasp/learning/checkpoint.h"
+#include "fewgrasp/learning/training_guard.h"
 #include "fewgrasp/world/world_config.h"
 #include "igml_policy.h"
 
@@ -138,6 +139,80 @@ TEST(IgmlTraining, AveragingThatWouldTakeNoSnapshotIsAnErrorNamingTheKeys) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("training.average_from = 4 must be below training.steps = 4"));
+  }
+}
+
+// A learning rate this large overflows the weights within a step or two; the run once went on
+// with NaN losses to a NaN final.pt and exit 0.
+TEST(IgmlTraining, DivergenceStopsNamingTheStepAndKeepsTheLastFiniteCheckpoint) {
+  IgmlPolicy policy(smallPolicy(), Variant::P);
+  TrainingRequest r = request(policy, tinyDataset() / "diverge", -1);
+  r.params.set("meta_lr", 1e30);
+  r.params.set("steps", std::int64_t(6));
+  try {
+    policy.train(r);
+    FAIL() << "expected TrainingDiverged";
+  } catch (const learning::TrainingDiverged& e) {
+    EXPECT_THAT(e.what(), HasSubstr("training diverged at step "));
+    if (fs::exists(r.output_dir / "last.pt")) {
+      EXPECT_THAT(e.what(), HasSubstr("Last finite checkpoint: " + (r.output_dir / "last.pt").string()));
+      EXPECT_NO_THROW(learning::loadCheckpoint(r.output_dir / "last.pt"));  // finite, or it would not load
+    }
+  }
+  EXPECT_FALSE(fs::exists(r.output_dir / "final.pt"));
+}
+
+TEST(IgmlTraining, ResumeWithAChangedLearningRateNeedsAllowChanges) {
+  const fs::path out = tinyDataset() / "changed";
+  {
+    IgmlPolicy first(smallPolicy(), Variant::P);
+    TrainingRequest r = request(first, out, -1);
+    r.max_steps = 2;
+    ASSERT_EQ(first.train(r).steps, 2u);
+  }
+  IgmlPolicy again(smallPolicy(), Variant::P);
+  TrainingRequest r = request(again, out, -1);
+  r.resume = true;
+  r.params.set("meta_lr", 0.5);
+  try {
+    again.train(r);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("setting.meta_lr = 0.5, last.pt has 0.0015"));
+    EXPECT_THAT(e.what(), HasSubstr("--allow-changes"));
+  }
+  r.allow_changes = true;
+  r.params.set("meta_lr", 0.001);
+  EXPECT_EQ(again.train(r).steps, 4u);
+}
+
+TEST(IgmlTraining, ResumingWithNoStepLeftSaysSoInsteadOfNanPercent) {
+  const fs::path out = tinyDataset() / "done";
+  IgmlPolicy policy(smallPolicy(), Variant::P);
+  ASSERT_EQ(policy.train(request(policy, out, -1)).steps, 4u);
+  IgmlPolicy again(smallPolicy(), Variant::P);
+  TrainingRequest r = request(again, out, -1);
+  r.resume = true;
+  const TrainingSummary s = again.train(r);
+  EXPECT_EQ(s.steps, 4u);
+  EXPECT_THAT(s.message, ::testing::Not(HasSubstr("nan")));
+  EXPECT_THAT(s.message, HasSubstr("no validation in this run"));
+}
+
+TEST(IgmlTraining, CheckpointOfOneVariantIsRefusedByTheOther) {
+  IgmlPolicy policy(smallPolicy(), Variant::P);
+  const TrainingSummary s = policy.train(request(policy, tinyDataset() / "variant", -1));
+  const plugin::ParamSchema pn_schema = IgmlPolicy::schema(Variant::PN);
+  plugin::Params q = plugin::Params::defaults(pn_schema);
+  const plugin::Params small = smallPolicy();
+  for (const auto& [name, value] : small.values())
+    if (pn_schema.find(name)) q.set(name, value);
+  q.set("checkpoint", s.final_checkpoint.string());
+  try {
+    IgmlPolicy pn(q, Variant::PN);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(s.final_checkpoint.string() + ": checkpoint was meta-trained for igml_p but is loaded by igml_pn"));
   }
 }
 
