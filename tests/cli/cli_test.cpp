@@ -96,7 +96,7 @@ TEST(Cli, BrokenPluginLibraryIsListedAndSkippedAndOnlyAPipelineNeedingItFails) {
 TEST(Cli, PlanRefusesNegativeSeedZeroWidthAndNonFiniteNumbers) {
   const CliRun seed = run("plan --seed -1 --out /nonexistent/x");
   EXPECT_NE(seed.exit_code, 0);
-  EXPECT_THAT(seed.output, HasSubstr("--seed"));
+  EXPECT_THAT(seed.output, HasSubstr("--seed: value -1 is negative; expected an integer >= 0"));
   const CliRun timeout = run("plan --timeout nan --out /nonexistent/x");
   EXPECT_NE(timeout.exit_code, 0);
   EXPECT_THAT(timeout.output, HasSubstr("value nan is not a finite number"));

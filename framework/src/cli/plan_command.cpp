@@ -418,6 +418,15 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
+/// CLI11 reads "-1" into an unsigned seed as 2^64-1; a seed is refused rather than wrapped.
+const CLI::Validator kNoMinusSign(
+    [](std::string& text) -> std::string {
+      const auto first = text.find_first_not_of(" \t");
+      if (first != std::string::npos && text[first] == '-') return "value " + text + " is negative; expected an integer >= 0";
+      return "";
+    },
+    "UINT");
+
 void addPlanCommand(CLI::App& app, const GlobalOptions&) {
   auto o = std::make_shared<PlanOptions>();
   auto* cmd = app.add_subcommand(
@@ -432,8 +441,7 @@ void addPlanCommand(CLI::App& app, const GlobalOptions&) {
   cmd->add_flag("--no-simplify", o->no_simplify, "Skip simplifySolution");
   cmd->add_option("--approach-height", o->approach_height, "Pre-grasp height above the grasp (m)")->capture_default_str()->check(kFinite);
   cmd->add_option("--padding", o->padding, "Inflate robot shapes by this (m)")->capture_default_str()->check(kFinite);
-  // CLI11 reads "-1" into an unsigned seed as 2^64-1; refuse it rather than plan another scene.
-  cmd->add_option("--seed", o->seed, "Scene seed (benchmark: seed of all scenes)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o->seed, "Scene seed (benchmark: seed of all scenes)")->capture_default_str()->check(kNoMinusSign);
   cmd->add_option("--grasp", o->grasp, "Grasp x y z yaw_deg width (m, deg); default: across the scene's first box")
       ->expected(5)->delimiter(',')->check(kFinite);
   cmd->add_flag("--empty-scene", o->empty_scene, "No boxes on the table");
