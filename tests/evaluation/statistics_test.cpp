@@ -1,6 +1,8 @@
 // Specifies the rate intervals and the paired test that reports give with every success rate.
 #include "fewgrasp/evaluation/statistics.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "fewgrasp/core/error.h"
