@@ -33,6 +33,7 @@ decoder:
   plugin: single
   params:
     max_instances: 5            # confidence peaks per branch, so a failed spot has alternatives
+    candidates: 8               # ranked, diverse candidates, tested for feasibility before the arm moves
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}

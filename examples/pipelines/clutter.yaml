@@ -1,4 +1,4 @@
-# Heavy clutter cleared 10 times (paper §IV-D): 20 objects in dense clutter, nothing demonstrated;
+# Heavy clutter cleared 100 times (paper §IV-D: 10): 20 objects in dense clutter, nothing demonstrated;
 # the unadapted IGML meta-policy grasps whatever it is most confident about and drops it into the
 # bin beside the table, until the table is clear, grasps keep failing or 60 tries are spent.
 # Paper (real UR5): 23.5 attempts on average to clear 20 objects, grasp success 85.1 %.
@@ -10,12 +10,12 @@
 name: clutter
 seed: 4
 output: ../../out/clutter
-episodes: 10
+episodes: 100
 scene:
   plugin: experiment_scenes
   params:
     scenario: clutter
-    episodes: 10
+    episodes: 100
     distractors: 20             # the 20 objects of the heap
     clutter: D
 policy:
@@ -27,6 +27,7 @@ decoder:
   plugin: single
   params:
     max_instances: 10           # alternatives after a failed spot
+    candidates: 16              # ranked, diverse candidates per branch, tested for feasibility before moving
     branch_separation_cells: 0  # unadapted, the branches name no objects: o2 must not push o1 away
 planner:
   plugin: ompl_ur5
@@ -38,6 +39,7 @@ executor:
     threshold: 0.0
     targets: any
     place: bin
-    max_attempts: 60            # executed grasps plus grasps the planner refused
+    max_attempts: 60            # executed grasps (refused candidates are not attempts)
+    max_candidates: 16          # candidates of one look tested for feasibility, most confident first
     max_failures: 8
     frames: 8

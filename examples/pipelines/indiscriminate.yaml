@@ -29,6 +29,7 @@ decoder:
   plugin: single                # argmax of branch o1 of the meta-policy's maps
   params:
     branch_separation_cells: 0  # unadapted, the branches name no objects: o2 must not push o1 away
+    candidates: 8               # tested for feasibility before the one trial
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}
@@ -39,5 +40,5 @@ executor:
     threshold: 0.0              # always try the best grasp
     targets: any
     place: bin
-    max_attempts: 1             # one trial per pose
+    max_attempts: 1             # one trial per pose (an executed grasp; refused candidates are not trials)
     frames: 1

@@ -25,7 +25,7 @@ policy:
     threads: 2
 decoder:
   plugin: quality_peaks         # Gaussian filtering, one peak (Kumra et al.'s post-processing)
-  params: {max_grasps: 1}
+  params: {max_grasps: 8}
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}

@@ -1,7 +1,7 @@
 # Pick and place 1 (paper §IV-C, first scenario): five kinds of targets (fruit, ball, light bulb,
 # peg, mug), three identical copies of the kind on the table among six distractors, picked out of
 # the clutter with the shipped IGML-P (5-shot, one inner step) and put into their box (o2),
-# confidence threshold 0.8, 10 runs (two per kind).
+# confidence threshold 0.8, 100 runs (20 per kind; the paper: 10).
 # Paper (real UR5): precision 93.4 %, recall 87.1 %.
 #   build/bin/fewgrasp run examples/pipelines/pick_place_1.yaml
 # Precision and recall over all runs: out/pick_place_1/precision_recall.csv (also logged after
@@ -10,12 +10,12 @@
 name: pick_place_1
 seed: 1
 output: ../../out/pick_place_1
-episodes: 10
+episodes: 100
 scene:
   plugin: experiment_scenes
   params:
     scenario: pick_place        # default families: fruit, ball, light_bulb, peg, mug (cycled)
-    episodes: 10
+    episodes: 100
     copies: 3
     distractors: 6
     support: 5
@@ -26,7 +26,7 @@ policy:
     threads: 2
 decoder:
   plugin: single
-  params: {max_instances: 5}
+  params: {max_instances: 5, candidates: 8}   # candidates: tested for feasibility before moving
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}

@@ -10,12 +10,12 @@
 name: pick_place_2
 seed: 2
 output: ../../out/pick_place_2
-episodes: 10
+episodes: 100
 scene:
   plugin: experiment_scenes
   params:
     scenario: pick_place
-    episodes: 10
+    episodes: 100
     ordered: true
     families: [mug, light_bulb, ball, peg, fruit]   # the predefined order
     distractors: 4
@@ -27,7 +27,7 @@ policy:
     threads: 2
 decoder:
   plugin: single
-  params: {max_instances: 5}
+  params: {max_instances: 5, candidates: 8}   # candidates: tested for feasibility before moving
 planner:
   plugin: ompl_ur5
   params: {planner: RRTConnect}

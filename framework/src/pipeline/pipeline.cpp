@@ -7,6 +7,7 @@
 
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/csv.h"
+#include "fewgrasp/evaluation/statistics.h"
 #include "fewgrasp/pipeline/yaml_config.h"
 #include "fewgrasp/scene/scene_source.h"
 
@@ -179,7 +180,9 @@ PipelineResult runPipeline(const PipelineSpec& spec, const plugin::Registry& reg
      << "| scene | " << spec.scene.plugin << " |\n| policy | " << spec.policy.plugin << " |\n"
      << "| decoder | " << spec.decoder.plugin << " |\n| executor | " << spec.executor.plugin << " |\n";
   if (planner) md << "| planner | " << planner->describe() << " |\n";
-  md << "\n**Episodes: " << result.successes() << "/" << result.episodes.size() << " succeeded.**\n\n";
+  md << "\n**Episodes: " << result.successes() << "/" << result.episodes.size() << " succeeded** ("
+     << evaluation::formatRate(evaluation::wilsonInterval(std::size_t(result.successes()), result.episodes.size()))
+     << ", Wilson 95 % interval).\n\n";
   result.summary = report.summary();
   result.figures = report.figures();
   if (!result.summary.empty()) {

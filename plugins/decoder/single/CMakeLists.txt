@@ -1,1 +1,1 @@
-fewgrasp_add_plugin(single_decoder SOURCES single_decoder.cpp)
+fewgrasp_add_plugin(single_decoder SOURCES single_decoder.cpp primitive_candidates.cpp)

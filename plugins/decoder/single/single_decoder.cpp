@@ -1,9 +1,11 @@
 #include "single_decoder.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/evaluation/primitive_decoding.h"
+#include "primitive_candidates.h"
 
 namespace fewgrasp::decoders {
 namespace {
@@ -46,6 +48,16 @@ plugin::ParamSchema SingleDecoder::schema() {
            "o1 and o2 are different objects: a branch whose best cell lies closer than this to a better-scoring "
            "branch's takes its best cell this far away, and with max_instances > 1 drops its peaks that close to "
            "that branch's best (0 = branches independent, as in the paper)").atLeast(0);
+  // Executors test candidates for feasibility before the arm moves (docs/executors.md): the
+  // best grasp's finger may come down on a neighbour where a nearby spot or another closing
+  // direction would not. 0 keeps the decoder's output exactly as it was before candidates.
+  s.integer("candidates", 0,
+            "grasps per branch including those above, filled with ranked candidates that differ from every better "
+            "one in position (candidate_distance_cells) or closing angle (candidate_angle_deg); 0 = none")
+      .range(0, 200);
+  s.number("candidate_distance_cells", 2.0, "candidates closer than this (map cells) ...").atLeast(0);
+  s.number("candidate_angle_deg", 45.0, "... and closer than this in closing angle to a better one are suppressed")
+      .range(0, 90);
   s.number("depth_search_px", 6.0, "where the depth image has no reading at a grasp, use the nearest one within this radius").atLeast(0);
   return s;
 }
@@ -55,7 +67,40 @@ SingleDecoder::SingleDecoder(const plugin::Params& p)
       max_instances_(p.get<int>("max_instances")),
       min_distance_cells_(p.get<double>("min_distance_cells")),
       branch_separation_cells_(p.get<double>("branch_separation_cells")),
-      depth_search_px_(p.get<double>("depth_search_px")) {}
+      depth_search_px_(p.get<double>("depth_search_px")),
+      candidates_(p.get<int>("candidates")),
+      candidate_distance_cells_(p.get<double>("candidate_distance_cells")),
+      candidate_angle_deg_(p.get<double>("candidate_angle_deg")) {}
+
+void SingleDecoder::addCandidates(const GraspMaps& maps, int b, const std::vector<PlanarGrasp>& best, bool separate,
+                                  std::vector<PlanarGrasp>& grasps) const {
+  CandidateOptions o;
+  // Some are dropped below (covered by a grasp of the list, or on another branch's object).
+  o.count = 4 * candidates_ + int(grasps.size());
+  o.threshold = threshold_;
+  o.min_distance_cells = candidate_distance_cells_;
+  o.min_angle_deg = candidate_angle_deg_;
+  const std::size_t first_candidate = grasps.size();
+  const int branches = int(maps.branches.size());
+  for (const PlanarGrasp& c : primitiveCandidates(maps, b, o)) {
+    if (int(grasps.size()) >= candidates_) break;
+    bool keep = true;
+    for (const PlanarGrasp& g : grasps)
+      keep = keep && !sameCandidate(maps, c, g, candidate_distance_cells_, candidate_angle_deg_);
+    // With separation, the object a better-scoring branch holds is not this branch's.
+    for (int o2 = 0; o2 < branches && keep && separate; ++o2) {
+      const PlanarGrasp& other = best[std::size_t(o2)];
+      const PlanarGrasp& mine = best[std::size_t(b)];
+      const bool outscores = other.score > mine.score || (other.score == mine.score && o2 < b);
+      if (o2 != b && outscores && cellDistance(maps, c, other) < branch_separation_cells_) keep = false;
+    }
+    if (keep) grasps.push_back(c);
+  }
+  // Best first within the branch: the grasps above the candidates may score lower than some.
+  if (grasps.size() > 1)
+    std::stable_sort(grasps.begin() + (first_candidate > 0 ? 1 : 0), grasps.end(),
+                     [](const PlanarGrasp& x, const PlanarGrasp& y) { return x.score > y.score; });
+}
 
 std::vector<DecodedGrasp> SingleDecoder::decode(const GraspMaps& maps, const RgbdImage& image) const {
   if (maps.encoding != MapEncoding::GraspPrimitives)
@@ -95,6 +140,7 @@ std::vector<DecodedGrasp> SingleDecoder::decode(const GraspMaps& maps, const Rgb
         if (keep) grasps.push_back(p);
       }
     }
+    if (candidates_ > int(grasps.size())) addCandidates(maps, b, best, separate, grasps);
     for (const PlanarGrasp& g : grasps) {
       DecodedGrasp d;
       d.branch = b;

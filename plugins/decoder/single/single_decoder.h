@@ -7,7 +7,8 @@
 
 namespace fewgrasp::decoders {
 
-/// Grasp-primitive maps to at most max_instances grasps per branch with score >= threshold.
+/// Grasp-primitive maps to at most max_instances grasps per branch with score >= threshold,
+/// followed (with `candidates` > 0) by ranked, diverse candidates up to that many per branch.
 class SingleDecoder : public Decoder {
  public:
   static plugin::ParamSchema schema();
@@ -20,6 +21,13 @@ class SingleDecoder : public Decoder {
   double min_distance_cells_;
   double branch_separation_cells_;
   double depth_search_px_;
+  int candidates_;
+  double candidate_distance_cells_, candidate_angle_deg_;
+
+  /// Fills branch b's `grasps` up to candidates_ with primitiveCandidates that no grasp of the
+  /// list already covers (and, with separation, off the object a better branch holds).
+  void addCandidates(const GraspMaps& maps, int b, const std::vector<PlanarGrasp>& best, bool separate,
+                     std::vector<PlanarGrasp>& grasps) const;
 };
 
 }  // namespace fewgrasp::decoders

@@ -10,7 +10,11 @@
 
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/evaluation/statistics.h"
+#include "fewgrasp/execution/candidate_search.h"
+#include "fewgrasp/execution/clear_the_way.h"
 #include "fewgrasp/execution/container_locator.h"
+#include "fewgrasp/execution/depth_search.h"
 #include "fewgrasp/execution/episode.h"
 #include "fewgrasp/execution/grasp_command_params.h"
 #include "fewgrasp/execution/frames.h"
@@ -41,8 +45,23 @@ plugin::ParamSchema PickExecutor::schema() {
       .oneOf({"container", "bin"});
   s.integer("container_branch", 1, "policy branch that finds the container (o2)").range(0, 15);
   s.numbers("bin_xy", std::vector<double>{0.45, -0.40}, "robot-frame x, y of the bin beside the table (m)");
-  s.integer("max_attempts", 10, "grasps tried per target of the episode's sequence at most (executed or refused by the planner)").range(1, 1000);
-  s.integer("max_failures", 3, "consecutive failed grasps after which the episode stops").range(1, 1000);
+  s.integer("max_attempts", 10,
+            "executed grasps per target of the episode's sequence at most (the arm moved; refused candidates do not count)")
+      .range(1, 1000);
+  s.integer("max_failures", 3, "consecutive failed executed grasps after which the episode stops").range(1, 1000);
+  s.integer("max_candidates", 8,
+            "candidates of one look tested for feasibility before the arm moves (depth, then the planner), most "
+            "confident first; 1 = only the best")
+      .range(1, 200);
+  s.flag("move_blockers", true,
+         "when no candidate of the target is feasible, set the neighbour under the best one's finger down "
+         "elsewhere on the table and look again (not with targets: any, where every object is a target)");
+  s.integer("max_moves", 3, "neighbours moved aside per target at most").range(0, 100);
+  s.flag("check_fingers", true,
+         "refuse a candidate when no opening within the stroke keeps both fingers off the surface seen in depth");
+  s.flag("refine", true,
+         "before refusing a candidate, try it turned by 12 and 20 degrees and moved 5-16 mm (within the success "
+         "metric's tolerance)");
   s.number("exclusion_px", 24.0, "after a failed grasp, skip candidates this close to it while the scene is unchanged")
       .atLeast(0.0);
   s.integer("frames", 6, "PNG frames written per episode at most (0 = none)").range(0, 1000);
@@ -66,6 +85,11 @@ PickExecutor::PickExecutor(const plugin::Params& p)
   if (place_ == PlaceMode::Container && container_branch_ == branch_)
     throw InputError(fmt::format("pick: container_branch = branch = {}; the container needs its own branch", branch_));
   readGraspCommandParams(p, gripper_, command_);
+  feasibility_.max_candidates = p.get<int>("max_candidates");
+  feasibility_.check_fingers = p.get<bool>("check_fingers");
+  feasibility_.refine = p.get<bool>("refine");
+  move_blockers_ = p.get<bool>("move_blockers");
+  max_moves_ = move_blockers_ ? p.get<int>("max_moves") : 0;
 }
 
 namespace {
@@ -118,6 +142,9 @@ ContainerSighting sightContainer(const Perception& per, int branch, double thres
 /// What one episode did, summed over the targets of its sequence.
 struct PickExecutor::EpisodeTally {
   int tries = 0, attempts = 0, true_picks = 0, false_picks = 0, repicks = 0, plan_failures = 0, frames = 0;
+  int lower_ranked = 0, refined = 0;      // executed grasps that were not the best candidate as decoded
+  int moved_aside = 0, move_failures = 0;  // neighbours set down elsewhere to clear a target's grasp
+  std::map<std::string, int> refusals;    // candidates refused before moving, by cause
   int targets = 0, settled = 0;
   std::map<std::string, int> outcomes;
   std::vector<std::string> stops, frame_paths;
@@ -138,10 +165,52 @@ struct PickExecutor::EpisodeTally {
     if (mark.container) drawGrasp(pic, mark.container->pixel, kColourInfo, fmt::format("box {:.2f}", mark.container->pixel.score));
     if (mark.place_px) drawMarker(pic, *mark.place_px, kColourInfo, "place");
     drawGrasp(pic, g.pixel, colour, fmt::format("{:.2f}", g.pixel.score));
-    drawCaption(pic, fmt::format("episode {} attempt {}: {}", ctx.episode_index, tries, what));
+    drawCaption(pic, fmt::format("episode {} look {}: {}", ctx.episode_index, tries, what));
     frame_paths.push_back(ctx.report.addFigure(fmt::format("pick_e{:03d}_{:02d}", ctx.episode_index, frames++), pic).string());
   }
 };
+
+std::optional<bool> PickExecutor::moveBlocker(ExecutionContext& ctx, world::SyntheticEnvironment& w, SimulatedArm& arm,
+                                              const RgbdImage& view, const DecodedGrasp& target,
+                                              EpisodeTally& tally) const {
+  const auto cmd = graspCommand(target, view, gripper_, command_);
+  if (!cmd) return std::nullopt;
+  const auto blocker = findBlocker(view, target, *cmd, gripper_, command_);
+  if (!blocker) return std::nullopt;
+  // Away from the target, on bare table seen in this view, far enough that it is not in the
+  // way again.
+  const Eigen::Vector2d away = blocker->centre_xy - cmd->position.head<2>();
+  const Eigen::Vector2d preferred =
+      blocker->centre_xy + (away.norm() > 1e-6 ? away.normalized() : Eigen::Vector2d(0, 1)) * 0.12;
+  const auto spot = freeSpot(view, preferred, blocker->radius_m + 0.015);
+  if (!spot) return std::nullopt;
+  const PlaceFor placeFor = [&](const DecodedGrasp& g, const InstanceGrasp& c) {
+    PlaceTarget t{*spot, c.yaw_rad};
+    if (const auto footprint = heldFootprint(view, g.pixel, c)) t.xy = tcpForObjectAt(t.xy, t.yaw_rad, *footprint);
+    return t;
+  };
+  const CandidateSearch search = findFeasibleGrasp({&blocker->grasp}, view, gripper_, command_, ctx.planner, placeFor,
+                                                   0.15, ctx.seed * 1000003 + std::uint64_t(tally.tries) * 1000 + 500,
+                                                   feasibility_);
+  if (!search.chosen) return std::nullopt;
+  ++tally.attempts;  // the arm moves
+  const GraspOutcome out = arm.grasp(w.scene(), search.chosen->command);
+  ++tally.outcomes[toString(out.status)];
+  if (!out.held()) {
+    ++tally.move_failures;
+    tally.frame(ctx, view, search.chosen->grasp, kColourFailure,
+                fmt::format("moving a neighbour aside failed: {}: {}", toString(out.status), out.reason), frames_, {});
+    return false;
+  }
+  const std::string id = arm.held().model->id;
+  arm.place(w.scene(), search.chosen->place.xy, search.chosen->place.yaw_rad);
+  ++tally.moved_aside;
+  EpisodeTally::PlaceMark mark;
+  mark.place_px = view.camera.robotToPixel(Eigen::Vector3d(spot->x(), spot->y(), 0));
+  tally.frame(ctx, view, search.chosen->grasp, kColourInfo, fmt::format("moved {} aside: it blocked the target", id),
+              frames_, mark);
+  return true;
+}
 
 void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& w, SimulatedArm& arm, int turn,
                             EpisodeTally& tally) const {
@@ -162,8 +231,8 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     }
     return false;
   };
-  int targets = 0, settled = 0, true_picks = 0, in_row = 0;
-  const int first_try = tally.tries;  // max_attempts counts this target's tries
+  int targets = 0, settled = 0, true_picks = 0, in_row = 0, moves = 0;
+  const int first_attempt = tally.attempts;  // max_attempts counts this target's executed grasps
   for (const auto& o : w.scene().objects) targets += isTarget(*o.model) ? 1 : 0;
   std::vector<Eigen::Vector2d> failed_px;
   std::string stop = "attempt limit reached";
@@ -175,20 +244,16 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
   auto frame = [&](const RgbdImage& view, const DecodedGrasp& g, const cv::Scalar& colour, const std::string& what,
                    const EpisodeTally::PlaceMark& mark = {}) { tally.frame(ctx, view, g, colour, what, frames_, mark); };
 
-  while (tally.tries - first_try < max_attempts_) {
+  while (tally.attempts - first_attempt < max_attempts_) {
     if (targets > 0 && settled >= targets) { stop = "every target placed"; break; }
     const Perception per = perceive(w, ctx.policy, ctx.decoder);
-    const DecodedGrasp* g = bestGrasp(per.grasps, branch_, threshold_, failed_px, exclusion_px_);
-    if (!g) { stop = fmt::format("no grasp at or above the threshold {:.2f}", threshold_); break; }
+    const std::vector<const DecodedGrasp*> ranked = rankedGrasps(per.grasps, branch_, threshold_, failed_px, exclusion_px_);
+    if (ranked.empty()) { stop = fmt::format("no grasp at or above the threshold {:.2f}", threshold_); break; }
     ++tally.tries;
-    const Eigen::Vector2d g_px(g->pixel.x, g->pixel.y);
-    const auto cmd = graspCommand(*g, per.view, gripper_, command_);
-    if (!cmd) { failed_px.push_back(g_px); ++tally.outcomes["no_depth"]; continue; }
 
     // Where the object will go: the container's inside seen in this view, or the bin.
-    Eigen::Vector2d place_xy = bin_xy_;
-    double place_yaw = cmd->yaw_rad;
     EpisodeTally::PlaceMark mark;
+    std::optional<ContainerInterior> inside;
     if (place_ == PlaceMode::Container) {
       const ContainerSighting seen = sightContainer(per, container_branch_, container_threshold_);
       mark.container = seen.grasp;
@@ -198,34 +263,63 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
                    : fmt::format("none of the {} container grasps at or above {:.2f} shows a container interior",
                                  seen.candidates, container_threshold_);
         // A frame of why it stopped: the grasp it would have made and the best container grasp.
-        frame(per.view, *g, kColourTarget, "stopped: " + stop, mark);
+        frame(per.view, *ranked.front(), kColourTarget, "stopped: " + stop, mark);
         --tally.tries;
         break;
       }
-      place_xy = seen.inside->centre.head<2>();
+      inside = seen.inside;
       mark.place_px = per.view.camera.robotToPixel(seen.inside->centre);
-      // Close along the box's across direction, so an object held across its length lies
-      // along the box; of the two equivalent yaws take the one nearer the grasp's.
-      const double a = seen.inside->across_yaw_rad;
-      place_yaw = std::abs(std::remainder(a - cmd->yaw_rad, 2 * M_PI)) <= M_PI / 2 ? a : a + M_PI;
     }
-    // The place point is for the object's middle: shift the gripper by where the object lies
-    // relative to it (a bulb held by its base would otherwise hang over the box's wall).
-    if (const auto footprint = heldFootprint(per.view, g->pixel, *cmd)) place_xy = tcpForObjectAt(place_xy, place_yaw, *footprint);
+    const PlaceFor placeFor = [&](const DecodedGrasp& g, const InstanceGrasp& cmd) {
+      PlaceTarget t{bin_xy_, cmd.yaw_rad};
+      if (inside) {
+        t.xy = inside->centre.head<2>();
+        // Close along the box's across direction, so an object held across its length lies
+        // along the box; of the two equivalent yaws take the one nearer the grasp's.
+        const double a = inside->across_yaw_rad;
+        t.yaw_rad = std::abs(std::remainder(a - cmd.yaw_rad, 2 * M_PI)) <= M_PI / 2 ? a : a + M_PI;
+      }
+      // The place point is for the object's middle: shift the gripper by where the object lies
+      // relative to it (a bulb held by its base would otherwise hang over the box's wall).
+      if (const auto footprint = heldFootprint(per.view, g.pixel, cmd)) t.xy = tcpForObjectAt(t.xy, t.yaw_rad, *footprint);
+      return t;
+    };
 
-    if (const auto plan = planPick(ctx.planner, *cmd, per.view, Eigen::Vector3d(place_xy.x(), place_xy.y(), 0.15),
-                                   ctx.seed * 1000 + std::uint64_t(tally.tries));
-        plan && !plan->ok()) {
-      ++tally.plan_failures;
-      failed_px.push_back(g_px);
-      const std::string why = fmt::format("plan failed ({}{}): {}", planning::toString(plan->status),
-                                          plan->failed_leg.empty() ? "" : ", leg " + plan->failed_leg, plan->reason);
-      ++tally.outcomes["plan_" + planning::toString(plan->status)];
-      frame(per.view, *g, kColourFailure, why, mark);
-      tally.last_failure = why;
-      if (++in_row >= max_failures_) { stop = fmt::format("{} failed attempts in a row", in_row); break; }
-      continue;
+    // Candidates in order until one is feasible; a refused candidate moves nothing.
+    const CandidateSearch search = findFeasibleGrasp(ranked, per.view, gripper_, command_, ctx.planner, placeFor, 0.15,
+                                                     ctx.seed * 1000003 + std::uint64_t(tally.tries) * 1000, feasibility_);
+    for (const Refusal& r : search.refusals) {
+      ++tally.refusals[r.cause];
+      if (r.cause.rfind("plan_", 0) == 0) ++tally.plan_failures;
     }
+    if (!search.chosen && rule_ != TargetRule::Any && moves < max_moves_) {
+      // Nothing of the target is feasible: set the neighbour in the way of its best candidate
+      // down elsewhere on the table, then look again (not a pick: it stays out of precision).
+      if (const auto moved = moveBlocker(ctx, w, arm, per.view, *ranked.front(), tally)) {
+        ++moves;
+        if (*moved) { failed_px.clear(); continue; }
+      }
+    }
+    if (!search.chosen) {
+      const Refusal& first = search.refusals.front();
+      const std::string why = fmt::format("{} candidate(s) refused before moving; the best: {}", search.refusals.size(), first.reason);
+      frame(per.view, *ranked.front(), kColourFailure, "refused: " + why, mark);
+      tally.last_failure = why;
+      stop = fmt::format("no feasible candidate at or above the threshold {:.2f}", threshold_);
+      break;
+    }
+    const FeasibleGrasp& chosen = *search.chosen;
+    if (chosen.rank > 0) ++tally.lower_ranked;
+    if (chosen.refinement) ++tally.refined;
+    const DecodedGrasp* g = &chosen.grasp;
+    const InstanceGrasp* cmd = &chosen.command;
+    const Eigen::Vector2d g_px(ranked[std::size_t(chosen.rank)]->pixel.x, ranked[std::size_t(chosen.rank)]->pixel.y);
+    const Eigen::Vector2d place_xy = chosen.place.xy;
+    const double place_yaw = chosen.place.yaw_rad;
+    const std::string how = chosen.rank == 0 && !chosen.refinement
+                                ? std::string()
+                                : fmt::format(" [candidate {}{}]", chosen.rank + 1,
+                                              chosen.refinement ? ", " + chosen.refinement->describe() : "");
 
     ++tally.attempts;
     // Whether the object about to be lifted already lies in the container (the outcome model
@@ -235,7 +329,7 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     ++tally.outcomes[toString(out.status)];
     if (!out.held()) {
       failed_px.push_back(g_px);
-      frame(per.view, *g, kColourFailure, toString(out.status) + ": " + out.reason, mark);
+      frame(per.view, *g, kColourFailure, toString(out.status) + how + ": " + out.reason, mark);
       tally.last_failure = toString(out.status) + ": " + out.reason;
       if (++in_row >= max_failures_) { stop = fmt::format("{} failed grasps in a row", in_row); break; }
       continue;
@@ -269,8 +363,8 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
     }
     if (correct && placed_ok) ++settled;
     frame(per.view, *g, correct && !from_container ? kColourSuccess : kColourTarget,
-          fmt::format("{} {} ({}), {}", from_container ? "REPICKED from the container" : correct ? "picked" : "WRONG object",
-                      model->id, out.part, where),
+          fmt::format("{} {} ({}), {}{}", from_container ? "REPICKED from the container" : correct ? "picked" : "WRONG object",
+                      model->id, out.part, where, how),
           mark);
     tally.last_failure.clear();
   }
@@ -306,33 +400,58 @@ EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
   total_false_ += false_picks;
   total_targets_ += targets;
   total_placed_ += settled;
-  const double precision = total_true_ + total_false_ > 0 ? total_true_ / (total_true_ + total_false_) : 0.0;
-  const double recall = total_targets_ > 0 ? total_true_ / total_targets_ : 0.0;
-  spdlog::info("pick: so far precision {:.1f}% ({}/{} picks of targets), recall {:.1f}% ({}/{} targets picked), "
-               "{} placed; frames: {}",
-               100 * precision, total_true_, total_true_ + total_false_, 100 * recall, total_true_, total_targets_,
-               total_placed_, frame_paths.empty() ? std::string("none") : frame_paths.back());
+  total_attempts_ += attempts;
+  total_held_ += outcomes.count("held") ? outcomes.at("held") : 0;
+  int refusals = 0;
+  for (const auto& [cause, n] : tally.refusals) refusals += n;
+  total_refusals_ += refusals;
+  ++total_episodes_;
+  if (targets > 0 && settled == targets && false_picks == 0) ++total_successes_;
+  using evaluation::formatRate;
+  using evaluation::wilsonInterval;
+  const auto count = [](double x) { return std::size_t(std::llround(x)); };
+  const auto precision = wilsonInterval(count(total_true_), count(total_true_ + total_false_));
+  const auto recall = wilsonInterval(count(total_true_), count(total_targets_));
+  const auto placed = wilsonInterval(count(total_placed_), count(total_targets_));
+  const auto grasped = wilsonInterval(count(total_held_), count(total_attempts_));
+  spdlog::info("pick: so far precision {}, recall {}, placed {}; {} executed grasps, {} refused before moving; "
+               "frames: {}",
+               formatRate(precision), formatRate(recall), formatRate(placed), total_attempts_, total_refusals_,
+               frame_paths.empty() ? std::string("none") : frame_paths.back());
+  // Rates with Wilson 95 % intervals; lifts of one run are not quite independent trials (one
+  // scene gives several), so the intervals are a little optimistic for precision and recall.
   ctx.report.setSummary("precision", total_true_ + total_false_ > 0
-                                         ? fmt::format("{:.1f} % ({}/{} lifted objects were targets)", 100 * precision,
-                                                       total_true_, total_true_ + total_false_)
+                                         ? formatRate(precision) + " of lifted objects were targets"
                                          : std::string("undefined (nothing was lifted)"));
-  ctx.report.setSummary("recall", fmt::format("{:.1f} % ({}/{} targets picked)", 100 * recall, total_true_,
-                                              total_targets_));
-  ctx.report.setSummary("placed", fmt::format("{}/{} targets where they belong", total_placed_, total_targets_));
+  ctx.report.setSummary("recall", formatRate(recall) + " of targets picked");
+  ctx.report.setSummary("placed", formatRate(placed) + " of targets where they belong");
+  ctx.report.setSummary("grasp success", total_attempts_ > 0 ? formatRate(grasped) + " of executed grasps held"
+                                                             : std::string("undefined (no grasp was executed)"));
+  ctx.report.setSummary("attempts", fmt::format("{} executed (the arm moved), {:.2f} per target; {} candidates "
+                                                "refused before moving (not attempts)",
+                                                total_attempts_, total_targets_ > 0 ? total_attempts_ / total_targets_ : 0.0,
+                                                total_refusals_));
+  ctx.report.setSummary("episodes succeeded", formatRate(wilsonInterval(total_successes_, total_episodes_)));
   writeTextAtomically(ctx.report.outputDir() / "precision_recall.csv",
-                      fmt::format("episodes,true_picks,false_picks,targets,placed,precision,recall\n{},{},{},{},{},{:.4f},{:.4f}\n",
+                      fmt::format("episodes,true_picks,false_picks,targets,placed,precision,recall,precision_low,"
+                                  "precision_high,recall_low,recall_high,attempts,held,refusals\n"
+                                  "{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}\n",
                                   ctx.episode_index + 1, total_true_, total_false_, total_targets_, total_placed_,
-                                  precision, recall));
+                                  precision.rate, recall.rate, precision.lower, precision.upper, recall.lower,
+                                  recall.upper, total_attempts_, total_held_, total_refusals_));
 
   EpisodeResult r;
   r.success = targets > 0 && settled == targets && false_picks == 0;
   r.metrics = {{"targets", double(targets)},       {"attempts", double(attempts)},
                {"true_picks", double(picked_targets)}, {"false_picks", double(false_picks)},
                {"placed", double(settled)}, {"repicks", double(repicks)},
-               {"plan_failures", double(plan_failures)}};
+               {"plan_failures", double(plan_failures)}, {"refusals", double(refusals)},
+               {"lower_ranked", double(tally.lower_ranked)}, {"refined", double(tally.refined)},
+               {"moved_aside", double(tally.moved_aside)}};
   for (const auto& [k, v] : outcomes) r.metrics.emplace_back("grasp_" + k, double(v));
-  r.message = fmt::format("{}/{} targets picked, {} placed, {} wrong, {} repicked, {} attempts; stopped: {}{}",
-                          picked_targets, targets, settled, false_picks, repicks, attempts, stop,
+  for (const auto& [k, v] : tally.refusals) r.metrics.emplace_back("refused_" + k, double(v));
+  r.message = fmt::format("{}/{} targets picked, {} placed, {} wrong, {} repicked, {} attempts, {} refused; stopped: {}{}",
+                          picked_targets, targets, settled, false_picks, repicks, attempts, refusals, stop,
                           last_failure.empty() ? "" : "; last failure: " + last_failure);
   return r;
 }

@@ -1,7 +1,9 @@
 #pragma once
 /// @file `pick`: instance pick and place in a synthetic world (paper §IV-C, §IV-D, Table III).
+#include <optional>
 #include <string>
 
+#include "fewgrasp/execution/candidate_search.h"
 #include "fewgrasp/execution/grasp_command.h"
 #include "fewgrasp/execution/gripper.h"
 #include "fewgrasp/execution/simulated_arm.h"
@@ -23,8 +25,9 @@ enum class TargetRule {
   Any,       ///< every object (indiscriminate grasping)
 };
 
-/// Adapts on the support set, then repeatedly: observe, decode, take the most confident o1
-/// grasp at or above the threshold, plan (when a planner is given), execute it with the grasp
+/// Adapts on the support set, then repeatedly: observe, decode, test the o1 candidates at or
+/// above the threshold in order of confidence for feasibility before the arm moves (depth, then
+/// the planner; refined locally where blocked), execute the first feasible one with the grasp
 /// outcome model, place what was lifted and look again, until every target is placed, no
 /// grasp reaches the threshold, grasps fail `max_failures` times in a row or the attempts run
 /// out. Counts precision and recall per lift: identical copies of a target share one object
@@ -43,16 +46,26 @@ class PickExecutor : public Executor {
   void pickTurn(ExecutionContext& context, world::SyntheticEnvironment& world, execution::SimulatedArm& arm, int turn,
                 EpisodeTally& tally) const;
 
-  int shots_, branch_, container_branch_, max_attempts_, max_failures_, frames_;
-  bool adapt_;
+  /// Sets the neighbour blocking `target` (the best refused candidate) down elsewhere: true when
+  /// it was moved, false when the arm moved but did not hold it, nullopt when nothing was done
+  /// (no blocker seen, no free spot, no feasible grasp on it).
+  std::optional<bool> moveBlocker(ExecutionContext& context, world::SyntheticEnvironment& world,
+                                  execution::SimulatedArm& arm, const RgbdImage& view, const DecodedGrasp& target,
+                                  EpisodeTally& tally) const;
+
+  int shots_, branch_, container_branch_, max_attempts_, max_failures_, frames_, max_moves_ = 0;
+  bool adapt_, move_blockers_ = true;
   double threshold_, container_threshold_, exclusion_px_;
   PlaceMode place_;
   TargetRule rule_;
   Eigen::Vector2d bin_xy_;
   execution::GripperModel gripper_;
   execution::CommandOptions command_;
+  execution::FeasibilityOptions feasibility_;
   // Totals over the episodes of a run, for the running precision and recall.
   double total_true_ = 0, total_false_ = 0, total_targets_ = 0, total_placed_ = 0;
+  double total_attempts_ = 0, total_held_ = 0, total_refusals_ = 0;
+  std::size_t total_episodes_ = 0, total_successes_ = 0;
 };
 
 }  // namespace fewgrasp::pick

@@ -82,9 +82,12 @@ TEST(PickExecutor, AFailedPlanIsReportedWithItsReasonAndLeavesTheSceneUnchanged)
   EXPECT_FALSE(r.result.success);
   EXPECT_NE(r.result.message.find("no IK"), std::string::npos) << r.result.message;
   EXPECT_NE(r.result.message.find("beyond the arm's reach"), std::string::npos) << r.result.message;
-  EXPECT_EQ(metric(r.result, "attempts"), 0);
+  EXPECT_EQ(metric(r.result, "attempts"), 0);   // a refusal is not an attempt: the arm never moved
+  EXPECT_EQ(metric(r.result, "refusals"), 1);   // the one candidate, after its refinements
   EXPECT_EQ(metric(r.result, "plan_failures"), 1);
-  ASSERT_EQ(planner.requests.size(), 1u);
+  EXPECT_EQ(metric(r.result, "refused_plan_no IK"), 1);
+  // The decoded pose first, then each refinement: every one refused.
+  ASSERT_EQ(planner.requests.size(), 1u + defaultRefinements().size());
   EXPECT_NEAR(planner.requests[0].grasp.position.x(), 0.40, 1e-9);
   ASSERT_TRUE(planner.requests[0].place.has_value());
   EXPECT_NEAR(planner.requests[0].place->x(), 0.50, 0.01);  // the box's inside, found from depth
@@ -281,4 +284,103 @@ TEST(PickExecutor, ATargetLiftedOutOfItsTurnIsAFalsePick) {
   EXPECT_EQ(metric(r.result, "false_picks"), 1) << r.result.message;
   EXPECT_EQ(metric(r.result, "true_picks"), 1) << r.result.message;  // "first", after the wrong lift
   EXPECT_FALSE(r.result.success) << r.result.message;
+}
+
+namespace {
+
+// A 40 x 30 x 20 mm target at (0.40, 0.08) between two 40 x 40 x 40 mm neighbours, 4 mm off
+// its long sides: closing along y no opening within the stroke clears them, along x it is free.
+world::Scene hemmedInScene() {
+  world::Scene s;
+  s.add(block("target", 0.04, 0.03, 0.02), {0.40, 0.08, 0.0, 0.0});
+  s.add(block("left", 0.04, 0.04, 0.04), {0.40, 0.08 + 0.015 + 0.004 + 0.02, 0.0, 0.0});
+  s.add(block("right", 0.04, 0.04, 0.04), {0.40, 0.08 - 0.015 - 0.004 - 0.02, 0.0, 0.0});
+  return s;
+}
+
+plugin::Params binParams(std::vector<std::pair<std::string, plugin::ParamValue>> changes) {
+  changes.insert(changes.begin(), {"place", std::string("bin")});
+  return params(std::move(changes));
+}
+
+/// Refuses any grasp closing within 5 degrees of `yaw` (mod 180): the pose as decoded.
+class YawRefusingPlanner : public MotionPlanner {
+ public:
+  explicit YawRefusingPlanner(double yaw) : yaw_(yaw) {}
+  std::string describe() const override { return "test planner refusing one yaw"; }
+  planning::PickPlacePlan planPickPlace(const planning::PickPlaceRequest& r) const override {
+    requests.push_back(r);
+    planning::PickPlacePlan p;
+    const double d = std::abs(std::remainder(r.grasp.yaw_rad - yaw_, M_PI));
+    p.status = d < 5 * M_PI / 180 ? planning::PlanningStatus::CartesianPathFailed : planning::PlanningStatus::Success;
+    if (!p.ok()) p.reason = "the descent would hit the wrist's limit";
+    return p;
+  }
+  mutable std::vector<planning::PickPlaceRequest> requests;
+
+ private:
+  double yaw_;
+};
+
+}  // namespace
+
+TEST(PickExecutor, ABestGraspBlockedByNeighboursIsSolvedThroughALowerRankedCandidate) {
+  const DecodedGrasp blocked = decoded(0, 0.40, 0.08, 0.02, kAcrossX, 0.035, 0.95);  // fingers onto the neighbours
+  const DecodedGrasp along = decoded(0, 0.40, 0.08, 0.02, 0.0, 0.045, 0.85);         // across the 40 mm length
+  const PickRun r = runPick({blocked, along}, nullptr, binParams({}), "lower_ranked", hemmedInScene());
+  EXPECT_TRUE(r.result.success) << r.result.message;
+  EXPECT_EQ(metric(r.result, "attempts"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "refusals"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "refused_fingers_blocked"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "lower_ranked"), 1) << r.result.message;
+  // Committed to the best grasp alone, the episode moves nothing and fails.
+  const PickRun best_only =
+      runPick({blocked, along}, nullptr, binParams({{"max_candidates", std::int64_t(1)}, {"move_blockers", false}}),
+              "best_only", hemmedInScene());
+  EXPECT_FALSE(best_only.result.success);
+  EXPECT_EQ(metric(best_only.result, "attempts"), 0) << best_only.result.message;
+  EXPECT_EQ(best_only.env->scene().find("target"), 0);
+}
+
+TEST(PickExecutor, ABestGraspThePlannerRefusesIsSolvedByARefinedCandidate) {
+  const DecodedGrasp g = targetGrasp();
+  YawRefusingPlanner planner(g.robot.yaw_rad);
+  const PickRun r = runPick({g, boxGrasp()}, &planner, params({}), "refined");
+  EXPECT_TRUE(r.result.success) << r.result.message;
+  EXPECT_EQ(metric(r.result, "refined"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "attempts"), 1) << r.result.message;
+  ASSERT_GE(planner.requests.size(), 2u);
+  EXPECT_GT(std::abs(std::remainder(planner.requests.back().grasp.yaw_rad - g.robot.yaw_rad, M_PI)), 0.1);
+  // Without refinement the only candidate is refused and nothing moves.
+  YawRefusingPlanner strict(g.robot.yaw_rad);
+  const PickRun unrefined = runPick({g, boxGrasp()}, &strict, params({{"refine", false}}), "unrefined");
+  EXPECT_FALSE(unrefined.result.success);
+  EXPECT_EQ(metric(unrefined.result, "attempts"), 0) << unrefined.result.message;
+  EXPECT_EQ(strict.requests.size(), 1u);
+}
+
+TEST(PickExecutor, ATargetWithNoFeasibleGraspIsSolvedByMovingTheNeighboursAside) {
+  // Closing along y, the only candidate's fingers come down on a 30 x 50 x 40 mm neighbour on
+  // each side; nothing else is decoded. Each neighbour can be taken across its 30 mm side.
+  world::Scene s;
+  s.add(block("target", 0.04, 0.03, 0.02), {0.40, 0.08, 0.0, 0.0});
+  s.add(block("left", 0.03, 0.05, 0.04), {0.40, 0.08 + 0.015 + 0.004 + 0.025, 0.0, 0.0});
+  s.add(block("right", 0.03, 0.05, 0.04), {0.40, 0.08 - 0.015 - 0.004 - 0.025, 0.0, 0.0});
+  const DecodedGrasp blocked = decoded(0, 0.40, 0.08, 0.02, kAcrossX, 0.035, 0.95);
+  const PickRun r = runPick({blocked}, nullptr, binParams({}), "move_aside", s);
+  EXPECT_TRUE(r.result.success) << r.result.message;
+  EXPECT_EQ(metric(r.result, "moved_aside"), 2) << r.result.message;
+  EXPECT_EQ(metric(r.result, "true_picks"), 1) << r.result.message;
+  EXPECT_EQ(metric(r.result, "false_picks"), 0) << r.result.message;  // moving aside is not a pick
+  const world::Scene& after = r.env->scene();
+  for (const char* id : {"left", "right"}) {
+    const int i = after.find(id);
+    ASSERT_GE(i, 0) << id << " is still on the table";
+    const auto& pose = after.objects[std::size_t(i)].pose;
+    EXPECT_GT(std::hypot(pose.x - 0.40, pose.y - 0.08), 0.06) << id << " was set down out of the way";
+  }
+  // Without moving neighbours the target stays where it is.
+  const PickRun stuck = runPick({blocked}, nullptr, binParams({{"move_blockers", false}}), "no_move_aside", s);
+  EXPECT_FALSE(stuck.result.success);
+  EXPECT_EQ(metric(stuck.result, "attempts"), 0) << stuck.result.message;
 }

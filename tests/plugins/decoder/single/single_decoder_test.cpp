@@ -149,3 +149,51 @@ TEST(SingleDecoder, BranchSeparationDropsPeaksOnTheObjectAnotherBranchHolds) {
   EXPECT_DOUBLE_EQ(separated[0].pixel.x, 20.5 * 16);
   EXPECT_DOUBLE_EQ(separated[1].pixel.x, 25.5 * 16);
 }
+
+namespace {
+decoders::SingleDecoder withCandidates(int candidates, double threshold = 0.1) {
+  plugin::Params p = plugin::Params::defaults(decoders::SingleDecoder::schema());
+  p.set("threshold", threshold);
+  p.set("candidates", std::int64_t(candidates));
+  p.set("branch_separation_cells", 0.0);
+  return decoders::SingleDecoder(p);
+}
+}  // namespace
+
+TEST(SingleDecoder, CandidatesFollowTheBestGraspRankedAndSuppressedInPositionAndAngle) {
+  GraspMaps m = emptyMaps(1);
+  put(m, 0, 10, 10, 0, 1, 0.9f);                  // the best: 0 degrees at (10, 10)
+  m.branches[0][3].at<float>(10, 10) = 0.7f;      // the same cell closing at 90 degrees: a turn
+  m.branches[0][1].at<float>(10, 10) = 0.85f;     // 30 degrees there: too close in angle, suppressed
+  put(m, 0, 10, 11, 0, 1, 0.88f);                 // next cell, same angle: suppressed in position
+  put(m, 0, 20, 5, 2, 0, 0.6f);                   // another spot
+  const auto grasps = withCandidates(4, 0.4).decode(m, scene());
+  ASSERT_EQ(grasps.size(), 3u);
+  EXPECT_NEAR(grasps[0].pixel.score, 0.9, 1e-6);
+  EXPECT_DOUBLE_EQ(grasps[0].pixel.angle_deg, 0);
+  EXPECT_NEAR(grasps[1].pixel.score, 0.5 * (0.7 + 0.9), 1e-6);  // orientation 90 with the cell's best width
+  EXPECT_DOUBLE_EQ(grasps[1].pixel.angle_deg, 90);
+  EXPECT_DOUBLE_EQ(grasps[1].pixel.x, grasps[0].pixel.x);
+  EXPECT_NEAR(grasps[2].pixel.score, 0.6, 1e-6);
+  EXPECT_DOUBLE_EQ(grasps[2].pixel.x, 5.5 * 16);
+  for (const auto& g : grasps) EXPECT_GT(g.robot.score, 0) << "each candidate carries its confidence";
+  // Without candidates the output is the one best grasp, as before.
+  EXPECT_EQ(withCandidates(0).decode(m, scene()).size(), 1u);
+  // The count caps them.
+  EXPECT_EQ(withCandidates(2, 0.4).decode(m, scene()).size(), 2u);
+}
+
+TEST(SingleDecoder, CandidatesOfEachBranchComeAfterItsBestGrasp) {
+  GraspMaps m = emptyMaps(2);
+  put(m, 0, 10, 10, 0, 1, 0.9f);
+  put(m, 0, 20, 20, 3, 1, 0.5f);
+  put(m, 1, 5, 5, 1, 1, 0.8f);
+  const auto grasps = withCandidates(2, 0.3).decode(m, scene());
+  ASSERT_EQ(grasps.size(), 4u);
+  EXPECT_EQ(grasps[0].branch, 0);
+  EXPECT_EQ(grasps[1].branch, 0);
+  EXPECT_NEAR(grasps[1].pixel.score, 0.5, 1e-6);
+  EXPECT_EQ(grasps[2].branch, 1);
+  EXPECT_NEAR(grasps[2].pixel.score, 0.8, 1e-6);
+  EXPECT_EQ(grasps[3].branch, 1);
+}
