@@ -1,1 +1,1 @@
-fewgrasp_add_test(test_evaluation SOURCES metric_test.cpp table_test.cpp primitive_decoding_test.cpp compare_figure_test.cpp landing_test.cpp statistics_test.cpp paired_runs_test.cpp)
+fewgrasp_add_test(test_evaluation SOURCES metric_test.cpp table_test.cpp primitive_decoding_test.cpp compare_figure_test.cpp landing_test.cpp statistics_test.cpp paired_runs_test.cpp calibration_fit_test.cpp)

@@ -18,6 +18,9 @@ plugin::ParamSchema QualityPeaksDecoder::schema() {
   s.integer("min_distance", 20, "minimum distance between two peaks (map pixels)").range(1, 1000);
   s.number("threshold", 0.2, "smallest filtered quality that counts as a grasp").range(-10, 10);
   s.integer("max_grasps", 1, "grasps returned per branch, best first").range(1, 1000);
+  s.path("calibration", std::string(""),
+         "confidence calibration of the policy's checkpoint (e.g. grconvnet.calibration.yaml, written by fewgrasp "
+         "calibrate): returned scores are probabilities that the grasp is right; empty = the filtered quality");
   return s;
 }
 
@@ -28,6 +31,8 @@ QualityPeaksDecoder::QualityPeaksDecoder(const plugin::Params& p) {
   o_.min_distance = p.get<int>("min_distance");
   o_.threshold = p.get<double>("threshold");
   o_.max_grasps = p.get<int>("max_grasps");
+  if (const auto file = p.path("calibration"); !file.empty())
+    calibration_ = std::make_shared<const ScoreCalibration>(readCalibration(file));
 }
 
 std::vector<cv::Point> findPeaks(const cv::Mat& q, int d, double threshold, int max_peaks) {
@@ -85,6 +90,7 @@ std::vector<DecodedGrasp> QualityPeaksDecoder::decode(const GraspMaps& maps, con
       g.pixel.angle_deg = wrapGraspAngleDeg(theta);
       g.pixel.width_px = std::max(0.0, double(w.at<float>(p)) * maps.width_scale_px);
       g.pixel.score = std::clamp(double(q.at<float>(p)), 0.0, 1.0);
+      if (calibration_) g.pixel.score = calibration_->apply(g.pixel.score);  // keeps the order
       g.robot = toRobotFrame(g.pixel, image);
       out.push_back(g);
     }

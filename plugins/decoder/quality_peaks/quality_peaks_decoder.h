@@ -3,6 +3,9 @@
 #include <vector>
 
 #include "fewgrasp/decoder/decoder.h"
+#include <memory>
+
+#include "fewgrasp/core/score_calibration.h"
 #include "fewgrasp/plugin/params.h"
 
 namespace fewgrasp::quality_peaks {
@@ -35,6 +38,7 @@ class QualityPeaksDecoder : public Decoder {
 
  private:
   PeakOptions o_;
+  std::shared_ptr<const ScoreCalibration> calibration_;  ///< null: the filtered quality
 };
 
 }  // namespace fewgrasp::quality_peaks

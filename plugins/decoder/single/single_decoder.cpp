@@ -38,7 +38,7 @@ double cellDistance(const GraspMaps& maps, const PlanarGrasp& a, const PlanarGra
 
 plugin::ParamSchema SingleDecoder::schema() {
   plugin::ParamSchema s;
-  s.number("threshold", 0.0, "minimum confidence score S to return a grasp (the paper picks at 0.8; 0 = always the best)").range(0, 1);
+  s.number("threshold", 0.0, "minimum raw confidence score S (before any calibration) to return a grasp (0 = always the best)").range(0, 1);
   s.integer("max_instances", 1, "grasps per branch: 1 = the argmax; more = confidence peaks, best first").range(1, 100);
   s.number("min_distance_cells", 3.0, "non-maximum suppression: minimum distance between two peaks, in map cells").atLeast(0);
   // Not in the paper, whose branches are decoded independently (0 here): o1 and o2 are two
@@ -58,6 +58,9 @@ plugin::ParamSchema SingleDecoder::schema() {
   s.number("candidate_distance_cells", 2.0, "candidates closer than this (map cells) ...").atLeast(0);
   s.number("candidate_angle_deg", 45.0, "... and closer than this in closing angle to a better one are suppressed")
       .range(0, 90);
+  s.path("calibration", std::string(""),
+         "confidence calibration of the policy's checkpoint (e.g. igml_p.calibration.yaml beside igml_p.pt, written "
+         "by fewgrasp calibrate): returned scores are probabilities that the grasp is right; empty = raw confidence");
   s.number("depth_search_px", 6.0, "where the depth image has no reading at a grasp, use the nearest one within this radius").atLeast(0);
   return s;
 }
@@ -70,7 +73,10 @@ SingleDecoder::SingleDecoder(const plugin::Params& p)
       depth_search_px_(p.get<double>("depth_search_px")),
       candidates_(p.get<int>("candidates")),
       candidate_distance_cells_(p.get<double>("candidate_distance_cells")),
-      candidate_angle_deg_(p.get<double>("candidate_angle_deg")) {}
+      candidate_angle_deg_(p.get<double>("candidate_angle_deg")) {
+  if (const auto file = p.path("calibration"); !file.empty())
+    calibration_ = std::make_shared<const ScoreCalibration>(readCalibration(file));
+}
 
 void SingleDecoder::addCandidates(const GraspMaps& maps, int b, const std::vector<PlanarGrasp>& best, bool separate,
                                   std::vector<PlanarGrasp>& grasps) const {
@@ -160,6 +166,13 @@ std::vector<DecodedGrasp> SingleDecoder::decode(const GraspMaps& maps, const Rgb
       out.push_back(d);
     }
   }
+  // The checkpoint's calibration maps the confidence to a probability; it keeps the order,
+  // so the choice of grasps above (on raw confidence) is the same.
+  if (calibration_)
+    for (DecodedGrasp& d : out) {
+      d.pixel.score = calibration_->apply(d.pixel.score);
+      if (d.robot.score > 0) d.robot.score = d.pixel.score;
+    }
   return out;
 }
 

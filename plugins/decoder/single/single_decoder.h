@@ -3,6 +3,9 @@
 /// maps, one grasp per branch or several instances by peaks and non-maximum suppression,
 /// with a confidence threshold for pick-or-skip decisions; pixels to robot frame by the camera.
 #include "fewgrasp/decoder/decoder.h"
+#include <memory>
+
+#include "fewgrasp/core/score_calibration.h"
 #include "fewgrasp/plugin/params.h"
 
 namespace fewgrasp::decoders {
@@ -23,6 +26,7 @@ class SingleDecoder : public Decoder {
   double depth_search_px_;
   int candidates_;
   double candidate_distance_cells_, candidate_angle_deg_;
+  std::shared_ptr<const ScoreCalibration> calibration_;  ///< null: raw confidence
 
   /// Fills branch b's `grasps` up to candidates_ with primitiveCandidates that no grasp of the
   /// list already covers (and, with separation, off the object a better branch holds).

@@ -1,7 +1,10 @@
 // The `single` decoder: three-step inference, threshold, several instances with suppression.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/core/score_calibration.h"
 #include "single_decoder.h"
 #include "flat_image.h"
 
@@ -196,4 +199,29 @@ TEST(SingleDecoder, CandidatesOfEachBranchComeAfterItsBestGrasp) {
   EXPECT_EQ(grasps[2].branch, 1);
   EXPECT_NEAR(grasps[2].pixel.score, 0.8, 1e-6);
   EXPECT_EQ(grasps[3].branch, 1);
+}
+
+TEST(SingleDecoder, ACalibrationFileMapsTheReturnedScoresAndKeepsTheirOrder) {
+  const auto dir = std::filesystem::path(FEWGRASP_BINARY_DIR) / "test-out" / "single_decoder";
+  std::filesystem::create_directories(dir);
+  ScoreCalibration c;
+  c.a = 2;
+  c.b = -1;
+  writeCalibration(dir / "m.calibration.yaml", c);
+  GraspMaps m = emptyMaps(1);
+  put(m, 0, 10, 10, 0, 1, 0.9f);
+  put(m, 0, 20, 20, 2, 1, 0.6f);
+  plugin::Params p = plugin::Params::defaults(decoders::SingleDecoder::schema());
+  p.set("max_instances", std::int64_t(2));
+  p.set("threshold", 0.3);
+  p.set("calibration", (dir / "m.calibration.yaml").string());
+  const auto grasps = decoders::SingleDecoder(p).decode(m, scene());
+  ASSERT_EQ(grasps.size(), 2u);
+  EXPECT_NEAR(grasps[0].pixel.score, c.apply(0.9), 1e-6);
+  EXPECT_NEAR(grasps[0].robot.score, c.apply(0.9), 1e-6);
+  EXPECT_NEAR(grasps[1].pixel.score, c.apply(0.6), 1e-6);
+  EXPECT_GT(grasps[0].pixel.score, grasps[1].pixel.score);
+  // A missing file is an error at construction, not a silent raw score.
+  p.set("calibration", (dir / "missing.calibration.yaml").string());
+  EXPECT_ANY_THROW(decoders::SingleDecoder{p});
 }
