@@ -5,7 +5,11 @@
 //       - { name: IGML-P,  plugin: igml_p,  params: { checkpoint: ../../plugins/policy/igml/models/igml_p_compact.pt } }
 //       - { name: IGML-PN, plugin: igml_pn, params: { checkpoint: ../../plugins/policy/igml/models/igml_pn_compact.pt } }
 //     decoder: { plugin: single }            # optional; default: argmax of the maps
+#include <algorithm>
+#include <cctype>
 #include <iostream>
+#include <map>
+#include <numeric>
 #include <sstream>
 
 #include <spdlog/spdlog.h>
@@ -16,6 +20,7 @@
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/progress.h"
 #include "fewgrasp/dataset/dataset.h"
+#include "fewgrasp/evaluation/calibration_fit.h"
 #include "fewgrasp/evaluation/table.h"
 #include "fewgrasp/evaluation/task_evaluation.h"
 #include "fewgrasp/pipeline/yaml_config.h"
@@ -130,6 +135,9 @@ void runEval(const EvalOptions& o) {
   std::ostringstream examples;
   examples << "method,shots,split,task,column,example,success,o1_status,o2_status,o1_position_cells,o2_position_cells,"
               "o1_angle_deg,o2_angle_deg,o1_on,o2_on\n";
+  // Branch o1's confidence and whether o1 was right, per policy and shots: the reliability
+  // diagrams and expected calibration errors written after the table.
+  std::map<std::string, std::pair<std::vector<double>, std::vector<bool>>> confidence;
   Progress progress("evaluation", policies.size() * shots.size() * tasks.size());
   std::size_t done = 0;
   for (const PolicyChoice& pc : policies) {
@@ -141,6 +149,11 @@ void runEval(const EvalOptions& o) {
         const auto r = evaluation::evaluateTask(*policy, *t, usable, ds.camera(), dec.get());
         for (const auto& e : r.examples) {
           table.at(pc.name, shot_label, columnOf(*t)).add(e.judgement.success());
+          if (!e.predictions.empty() && e.predictions[0] && !e.judgement.branches.empty()) {
+            auto& [sc, ok] = confidence[pc.name + " " + shot_label];
+            sc.push_back(std::clamp(e.predictions[0]->score, 0.0, 1.0));
+            ok.push_back(e.judgement.branches[0].correct());
+          }
           const auto& b = e.judgement.branches;
           examples << csvField(pc.name) << "," << shot_label << "," << t->split << "," << t->id << ","
                    << columnOf(*t) << "," << csvField(e.example_id) << "," << (e.judgement.success() ? 1 : 0);
@@ -160,8 +173,21 @@ void runEval(const EvalOptions& o) {
   writeTextAtomically(out / "table.md", md);
   writeTextAtomically(out / "table.csv", table.toCsv());
   writeTextAtomically(out / "examples.csv", examples.str());
-  std::cout << md << "\nwritten: " << (out / "table.md").string() << ", " << (out / "table.csv").string() << ", "
-            << (out / "examples.csv").string() << "\n";
+  std::ostringstream cal;
+  cal << "| policy | examples | o1 right | mean o1 confidence | ECE (10 bins) | diagram |\n|---|---|---|---|---|---|\n";
+  for (const auto& [label, data] : confidence) {
+    const auto& [sc, ok] = data;
+    std::string file = "reliability_" + label + ".png";
+    for (char& ch : file) if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '_' && ch != '-') ch = '_';
+    writePngAtomically(out / file, evaluation::reliabilityDiagram(sc, {}, ok));
+    const double mean = std::accumulate(sc.begin(), sc.end(), 0.0) / double(sc.size());
+    cal << "| " << label << " | " << sc.size() << " | " << std::count(ok.begin(), ok.end(), true) << " | "
+        << mean << " | " << evaluation::expectedCalibrationError(sc, ok) << " | " << file << " |\n";
+  }
+  writeTextAtomically(out / "calibration.md", cal.str());
+  std::cout << md << "\nConfidence of o1 against o1 right (scores as the policy gives them):\n" << cal.str()
+            << "\nwritten: " << (out / "table.md").string() << ", " << (out / "table.csv").string() << ", "
+            << (out / "examples.csv").string() << ", " << (out / "calibration.md").string() << "\n";
 }
 
 void addEvalCommand(CLI::App& app, const GlobalOptions&) {
@@ -170,7 +196,8 @@ void addEvalCommand(CLI::App& app, const GlobalOptions&) {
       "eval",
       "Evaluate policies with the paper's metric (position and width within 2 cells, rotation within 24 degrees, "
       "both o1 and o2 right without confusion) on a dataset's test sets; prints Table I (N / C / D for Test Sets 1 "
-      "and 2, Noise, Trained; 1-shot and 5-shot) and writes table.md, table.csv and examples.csv. The YAML file has "
+      "and 2, Noise, Trained; 1-shot and 5-shot) and writes table.md, table.csv, examples.csv and, per policy and shots, a reliability diagram of o1's confidence "
+      "(reliability_*.png) with its expected calibration error (calibration.md). The YAML file has "
       "keys evaluation {dataset, output, shots, splits, max_tasks}, policies [{name, plugin, params}], decoder.");
   cmd->add_option("CONFIG", o->config, "Evaluation file (.yaml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--output", o->output, "Output folder (overrides evaluation.output)");
