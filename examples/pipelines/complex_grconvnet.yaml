@@ -1,5 +1,5 @@
-# Complex shapes, GR-ConvNet (paper §IV-E, Table III): the same 400 scenes as complex_igml_p.yaml
-# (hammer, shuttlecock, toy airplane, bottle x 100, one object at a random pose) with the shipped
+# Complex shapes, GR-ConvNet (paper §IV-E, Table III): the same 100 scenes as complex_igml_p.yaml
+# (hammer, shuttlecock, toy airplane, bottle x 25, one object at a random pose) with the shipped
 # GR-ConvNet, an indiscriminate grasp detector: no demonstration, the best quality peak is grasped.
 # Paper (real UR5), successes of 20: hammer 10, badminton 6, airplane 16, bottle 1.
 #   build/bin/fewgrasp run examples/pipelines/complex_grconvnet.yaml
@@ -10,12 +10,12 @@
 name: complex_grconvnet
 seed: 5
 output: ../../out/complex_grconvnet
-episodes: 400
+episodes: 100
 scene:
   plugin: experiment_scenes
   params:
     scenario: single
-    episodes: 400
+    episodes: 100
     families: [hammer, shuttlecock, toy_airplane, bottle]
     distractors: 0
     support: 0
