@@ -31,6 +31,7 @@ std::vector<fs::path> yamlFiles(const fs::path& dir) {
 std::vector<fs::path> pipelines() {
   auto files = yamlFiles(kSource / "examples" / "pipelines");
   files.push_back(kSource / "examples" / "pick_and_place" / "demo.yaml");
+  for (const auto& f : yamlFiles(kSource / "examples" / "pipelines_issue23")) files.push_back(f);  // measured variants
   return files;
 }
 }  // namespace
