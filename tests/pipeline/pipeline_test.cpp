@@ -81,7 +81,7 @@ TEST(Pipeline, RunsEndToEndThroughPluginsAndWritesTheReport) {
   const std::string csv = readTextFile(r.results_csv);
   EXPECT_THAT(csv, HasSubstr("episode,id,success,found,error_px,message"));
   const std::string md = readTextFile(r.report_markdown);
-  EXPECT_THAT(md, HasSubstr("**Episodes: 4/4 succeeded.**"));
+  EXPECT_THAT(md, HasSubstr("**Episodes: 4/4 succeeded** (100.0 % [51.0, 100.0] (4 / 4), Wilson 95 % interval)."));
   EXPECT_THAT(md, HasSubstr("| found | 4 |"));
   // The executor's running headline figure: set after every episode, the last value stays.
   ASSERT_EQ(r.summary.size(), 1u);
