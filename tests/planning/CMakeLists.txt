@@ -1,1 +1,2 @@
-fewgrasp_add_test(test_planning SOURCES time_parameterization_test.cpp pick_place_planner_test.cpp dense_validator_test.cpp)
+fewgrasp_add_test(test_planning SOURCES time_parameterization_test.cpp pick_place_planner_test.cpp dense_validator_test.cpp
+  plan_benchmark_test.cpp)
