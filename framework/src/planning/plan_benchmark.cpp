@@ -42,6 +42,26 @@ int mapStatus(PlanningStatus s) {
   }
 }
 
+/// The statistics script reads a multi-line block up to a line that starts with "|>>>" and
+/// loops for ever if that line is missing: end the text with a newline, and never let one of
+/// its lines start the terminator.
+std::string multilineBlock(std::string text) {
+  std::string out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("|>>>", 0) == 0) line = " " + line;
+    out += line + "\n";
+  }
+  return out;
+}
+
+/// Run values are separated by "; " in the log; a value holding it would shift every column.
+std::string logValue(std::string v) {
+  std::replace(v.begin(), v.end(), ';', ',');
+  std::replace(v.begin(), v.end(), '\n', ' ');
+  return v;
+}
+
 std::string omplLog(const PickPlacePlanner& planner, const PlanBenchmarkRequest& request,
                     const PlanBenchmarkResult& result, ompl::time::point start) {
   auto space = std::make_shared<ompl::base::RealVectorStateSpace>(6);
@@ -54,12 +74,14 @@ std::string omplLog(const PickPlacePlanner& planner, const PlanBenchmarkRequest&
   exp.maxMem = 0;
   exp.runCount = unsigned(request.runs);
   exp.seed = std::uint_fast32_t(request.seed);
-  exp.host = ompl::machine::getHostname();
-  exp.cpuInfo = ompl::machine::getCPUInfo();
+  exp.host = logValue(ompl::machine::getHostname());
+  exp.cpuInfo = multilineBlock(ompl::machine::getCPUInfo());
   exp.totalDuration = result.total_seconds;
-  exp.setupInfo = planner.describe() + "\nqueries: " + request.query_description +
-                  "; time = home -> pre-grasp -> descend; full = the whole pick and place\n";
-  exp.parameters["robot"] = request.robot_file;
+  exp.setupInfo = multilineBlock(planner.describe() + "\nqueries: " + request.query_description +
+                                 "\ntime = home -> pre-grasp -> descend; full = the whole pick and place\n");
+  // `name TYPE = value`: the script adds a column `name` of SQLite type TYPE.
+  exp.parameters["robot TEXT"] = logValue(request.robot_file.empty() ? "unnamed" : request.robot_file);
+  exp.parameters["skipped_scenes INTEGER"] = std::to_string(result.skipped);
 
   ompl::tools::Benchmark::PlannerExperiment pe;
   pe.name = "geometric_" + planner.settings().planner;
