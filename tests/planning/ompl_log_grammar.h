@@ -17,6 +17,7 @@ namespace fewgrasp::test {
 
 struct OmplLogSummary {
   std::string problem;  ///< empty: the log parses
+  std::string version;  ///< what the script stores as the version ("OMPL 1.5.2")
   std::vector<std::string> experiment_columns;
   std::vector<std::string> run_columns;
   std::size_t planners = 0, runs = 0;
@@ -62,7 +63,11 @@ inline OmplLogSummary parseOmplBenchmarkLog(const std::string& text) {
     return false;
   };
 
-  if (i < lines.size() && tokens(lines[i]).size() >= 2 && tokens(lines[i])[1] == "version") ++i;
+  s.version = "OMPL 0.0.0";
+  if (i < lines.size() && tokens(lines[i]).size() >= 2 && tokens(lines[i])[1] == "version") {
+    s.version = tokens(lines[i])[0] + " " + tokens(lines[i]).back();
+    ++i;
+  }
   if (i >= lines.size() || tokens(lines[i]).empty() || tokens(lines[i])[0] != "Experiment") return fail("expected 'Experiment NAME'");
   ++i;
   if (i < lines.size() && endsWith(tokens(lines[i]), {"experiment", "properties"})) {

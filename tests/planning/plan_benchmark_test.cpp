@@ -103,6 +103,7 @@ TEST(PlanBenchmark, LogFollowsTheGrammarOfOmplsStatisticsScript) {
   ASSERT_EQ(s.problem, "") << result.ompl_log;
   EXPECT_EQ(s.planners, 1u);
   EXPECT_EQ(s.runs, 2u);
+  EXPECT_EQ(s.version, "OMPL 1.5.2");
   EXPECT_NE(std::find(s.experiment_columns.begin(), s.experiment_columns.end(), "robot"), s.experiment_columns.end());
   EXPECT_NE(std::find(s.run_columns.begin(), s.run_columns.end(), "full_pick_place_time"), s.run_columns.end());
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/config.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
@@ -110,7 +111,15 @@ std::string omplLog(const PickPlacePlanner& planner, const PlanBenchmarkRequest&
   exp.planners.push_back(pe);
   std::ostringstream text;
   log.saveResultsToStream(text);
-  return text.str();
+  // Debian's OMPL 1.5.2 is built with an empty OMPL_VERSION, so its first line would read
+  // "OMPL version " and the script would record the version as "version".
+  std::string out = text.str();
+  const std::string unversioned = "OMPL version \n";
+  if (out.rfind(unversioned, 0) == 0)
+    out.replace(0, unversioned.size(), "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+                                           std::to_string(OMPL_MINOR_VERSION) + "." +
+                                           std::to_string(OMPL_PATCH_VERSION) + "\n");
+  return out;
 }
 
 std::string table(const PickPlacePlanner& planner, const PlanBenchmarkRequest& request, const PlanBenchmarkResult& r) {
