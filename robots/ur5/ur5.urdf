@@ -1,44 +1,67 @@
 <?xml version="1.0"?>
 <!-- UR5 (CB3) with a two-finger parallel gripper (85 mm stroke), written for fewgrasp.
 
-     Link frames follow the UR5 Denavit-Hartenberg parameters of REFERENCE section 6
-     (d1 0.089159, a2 -0.42500, a3 -0.39225, d4 0.10915, d5 0.09465, d6 0.0823;
-     alpha = [pi/2, 0, 0, pi/2, -pi/2, 0]) so that joint angles here ARE the DH angles:
-     T_i = Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i) is regrouped as
-     joint_i origin = Tx(a_{i-1}) Rx(alpha_{i-1}) Tz(d_i), i.e.
-     xyz = (a_{i-1}, -d_i sin(alpha_{i-1}), d_i cos(alpha_{i-1})), rpy = (alpha_{i-1}, 0, 0),
-     with every joint rotating about its local z. tool0 is the DH frame 6 (the flange).
+     Frames are those of the official description, ros-industrial/universal_robot
+     ur_description (urdf/inc/ur_macro.xacro with config/ur5/default_kinematics.yaml):
+       base_link          the official root (REP-103, as ROS tools use it)
+       base               base_link turned by pi about z: the UR controller's base frame and
+                          fewgrasp's robot frame (table top at z = 0, x forward, z up); the
+                          camera, table, bins and every grasp are expressed in it
+       base_link_inertia  base_link turned by pi about z (= base); the arm hangs from it
+       shoulder_link ... wrist_3_link   the DH frames of REFERENCE section 6
+                          (d1 0.089159, a2 -0.42500, a3 -0.39225, d4 0.10915, d5 0.09465,
+                          d6 0.0823; alpha = [pi/2, 0, 0, pi/2, -pi/2, 0]), so joint angles
+                          here ARE the DH angles and the official ones
+       flange, tool0      as ur_description (tool0 coincides with wrist_3_link)
+     One difference in the tree, none in any transform: fewgrasp's planning chain must start at
+     the URDF root, so the root is `base` and base_link hangs from it by the same rz(pi) that
+     ur_description writes the other way round. A pose in the official base_link frame is
+     T_base_base_link * p with T_base_base_link = Rz(pi) (docs/planning.md, tests/robot).
 
-     The robot frame is the DH base frame: base at the origin, table top at z = 0, x forward,
-     z up. Collision geometry is primitive only (boxes and cylinders), placed at the physical
-     lateral offsets of the housings (upper arm 0.13585, forearm 0.01615 from the DH line).
+     Collision geometry: cylinders fitted so that they contain the official collision meshes
+     (ur_description/meshes/ur5/collision/*.stl, shipped unchanged in meshes/ with their
+     licence) with a 2 mm margin; tests/robot/ur5_geometry_test.cpp checks the whole mesh
+     surface is inside, and docs/planning.md says how they were fitted.
 
      The camera the synthetic world renders from is the fixed frame camera_optical_frame
      (OpenCV convention: x right, y down, z along the optical axis). -->
 <robot name="ur5_gripper">
-  <link name="base_link">
+  <link name="base"/>
+  <joint name="base-base_link" type="fixed">
+    <parent link="base"/>
+    <child link="base_link"/>
+    <origin xyz="0 0 0" rpy="0 0 3.141592653589793"/>
+  </joint>
+  <link name="base_link"/>
+  <joint name="base_link-base_link_inertia" type="fixed">
+    <parent link="base_link"/>
+    <child link="base_link_inertia"/>
+    <origin xyz="0 0 0" rpy="0 0 3.141592653589793"/>
+  </joint>
+  <link name="base_link_inertia">
+    <!-- base plate and cable connector -->
     <collision>
-      <origin xyz="0 0 0.043" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.075" length="0.086"/></geometry>
+      <origin xyz="0.0005 0.0183 0.012" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0945" length="0.0293"/></geometry>
     </collision>
   </link>
 
   <joint name="shoulder_pan_joint" type="revolute">
-    <parent link="base_link"/>
+    <parent link="base_link_inertia"/>
     <child link="shoulder_link"/>
     <origin xyz="0 0 0.089159" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="150" velocity="3.141592653589793"/>
   </joint>
   <link name="shoulder_link">
-    <!-- shoulder housing around the pan axis and the lift motor along the lift axis (-y) -->
+    <!-- housing around the pan axis, then the lift motor along the lift axis (-y) -->
     <collision>
-      <origin xyz="0 0 0.0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.10"/></geometry>
+      <origin xyz="0.0001 -0.0037 0.0001" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0661" length="0.1359"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.1 0" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.20"/></geometry>
+      <origin xyz="-0.0002 -0.0503 -0.0018" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.0821" length="0.0457"/></geometry>
     </collision>
   </link>
 
@@ -50,10 +73,18 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="150" velocity="3.141592653589793"/>
   </joint>
   <link name="upper_arm_link">
-    <!-- the upper arm tube runs along -x to the elbow, 0.13585 to the side of the DH line -->
+    <!-- lift-motor housing, the tube along -x, the elbow housing -->
     <collision>
-      <origin xyz="-0.2125 0 0.13585" rpy="0 1.5707963267948966 0"/>
-      <geometry><cylinder radius="0.054" length="0.50"/></geometry>
+      <origin xyz="-0.018 0 0.1375" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0804" length="0.1390"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.2152 0.0002 0.1359" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.0613" length="0.2948"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.4091 -0.0002 0.1375" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0785" length="0.1390"/></geometry>
     </collision>
   </link>
 
@@ -66,14 +97,18 @@
     <limit lower="-3.141592653589793" upper="3.141592653589793" effort="150" velocity="3.141592653589793"/>
   </joint>
   <link name="forearm_link">
-    <!-- elbow housing around the elbow axis, then the forearm tube 0.01615 to the side -->
+    <!-- elbow housing, the tube along -x, the wrist-1 housing -->
     <collision>
-      <origin xyz="0 0 0.085" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.15"/></geometry>
+      <origin xyz="-0.0096 -0.0003 0.0239" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0704" length="0.0994"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.2 0 0.01615" rpy="0 1.5707963267948966 0"/>
-      <geometry><cylinder radius="0.043" length="0.30"/></geometry>
+      <origin xyz="-0.2049 0 0.0166" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.0422" length="0.2850"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.3805 -0.0004 0.0117" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0535" length="0.1099"/></geometry>
     </collision>
   </link>
 
@@ -85,9 +120,14 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="28" velocity="3.141592653589793"/>
   </joint>
   <link name="wrist_1_link">
+    <!-- housing around the wrist-1 axis, the wrist-2 motor along +y -->
     <collision>
-      <origin xyz="0 0 -0.03" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.14"/></geometry>
+      <origin xyz="-0.0001 -0.0238 -0.004" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0471" length="0.0883"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0001 0.0286 -0.0113" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.0535" length="0.0624"/></geometry>
     </collision>
   </link>
 
@@ -99,9 +139,14 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="28" velocity="3.141592653589793"/>
   </joint>
   <link name="wrist_2_link">
+    <!-- housing around the wrist-2 axis, the wrist-3 motor along -y -->
     <collision>
-      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.12"/></geometry>
+      <origin xyz="0 0.0235 -0.0043" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0469" length="0.0883"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0001 -0.0286 -0.012" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.0531" length="0.0624"/></geometry>
     </collision>
   </link>
 
@@ -113,16 +158,24 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="28" velocity="3.141592653589793"/>
   </joint>
   <link name="wrist_3_link">
+    <!-- the tool flange -->
     <collision>
-      <origin xyz="0 0 -0.02" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.04" length="0.04"/></geometry>
+      <origin xyz="0.0004 -0.0028 -0.0172" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0431" length="0.0398"/></geometry>
     </collision>
   </link>
 
-  <joint name="flange" type="fixed">
+  <!-- flange and tool0 exactly as ur_description; tool0 coincides with wrist_3_link -->
+  <joint name="wrist_3-flange" type="fixed">
     <parent link="wrist_3_link"/>
+    <child link="flange"/>
+    <origin xyz="0 0 0" rpy="0 -1.5707963267948966 -1.5707963267948966"/>
+  </joint>
+  <link name="flange"/>
+  <joint name="flange-tool0" type="fixed">
+    <parent link="flange"/>
     <child link="tool0"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0" rpy="1.5707963267948966 0 1.5707963267948966"/>
   </joint>
   <link name="tool0"/>
 
@@ -179,7 +232,7 @@
 
   <!-- Top-down camera of the synthetic world: camera x = robot -y, y = robot -x, z = robot -z. -->
   <joint name="camera_mount" type="fixed">
-    <parent link="base_link"/>
+    <parent link="base"/>
     <child link="camera_optical_frame"/>
     <origin xyz="0.45 0 0.60" rpy="3.141592653589793 0 -1.5707963267948966"/>
   </joint>

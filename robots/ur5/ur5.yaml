@@ -1,8 +1,10 @@
 # fewgrasp robot cell: UR5 (CB3) with an 85 mm parallel gripper over a tabletop.
-# Robot frame: UR5 base at the origin, table top at z = 0, x forward, z up.
+# Robot frame: the official UR5 `base` frame (ur_description; the UR controller's base, which
+# is base_link turned by pi about z), table top at z = 0, x forward, z up. Everything below is
+# expressed in it.
 robot:
   urdf: ur5.urdf
-  base_link: base_link
+  base_link: base          # URDF root and planning frame (see the URDF header)
   tip_link: tool0          # the flange (DH frame 6), where analytic IK is solved
   tcp_link: tcp            # centre of the finger tips, 0.15 m along tool0 z
   # Home: the arm folded up over the -y side, clear of the camera's view of the workspace.
@@ -43,7 +45,11 @@ obstacles:
 collision:
   # Adjacent links only (their primitives overlap at the joints); every other pair is checked.
   disabled_pairs:
-    - [base_link, shoulder_link]
+    - [base_link_inertia, shoulder_link]
+    # Not adjacent, but ur5_moveit_config's SRDF disables it too ("Never"): the upper arm's
+    # lift housing turns about the lift axis 2.6 mm above the real base, and the fitted
+    # cylinders (each at least 2.5 mm outside its mesh) overlap there in every pose.
+    - [base_link_inertia, upper_arm_link]
     - [shoulder_link, upper_arm_link]
     - [upper_arm_link, forearm_link]
     - [forearm_link, wrist_1_link]
@@ -54,4 +60,4 @@ collision:
     - [gripper_base, right_finger]
     - [left_finger, right_finger]
   allowed_contacts:
-    - [base_link, table]
+    - [base_link_inertia, table]

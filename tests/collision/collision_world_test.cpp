@@ -107,7 +107,7 @@ TEST(CollisionWorld, AllowedContactIsNotReported) {
   CollisionData data(*c.model);
   CollisionReport report;
   EXPECT_TRUE(strict.inCollision(data, c.home, 0.085, &report));
-  EXPECT_EQ(report.first, "base_link");
+  EXPECT_EQ(report.first, "base_link_inertia");
   EXPECT_EQ(report.second, "table");
   EXPECT_FALSE(allowed.inCollision(data, c.home, 0.085, &report)) << report.describe();
 }

@@ -197,8 +197,8 @@ TEST(PickPlacePlanner, NoPathWithinTheTimeoutIsTimeout) {
   s.timeout = 1e-4;
   const PickPlacePlanner p(cell(), s);
   const auto& k = p.kinematics();
-  const ArmJoints a = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, 0.15, 0.10}, 0)), cell()->home);
-  const ArmJoints b = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, -0.15, 0.10}, 0)), a);
+  const ArmJoints a = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, 0.20, 0.10}, 0)), cell()->home);
+  const ArmJoints b = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, -0.20, 0.10}, 0)), a);
   const auto wall = collision::makeBox("wall", {0.40, 0.0, 0.15}, {0.5, 0.01, 0.3});
   const auto world = p.fixedWorld().withScene({wall});
   const auto leg = p.planJointLeg("approach", world, a, b, 0.05, 1);
@@ -209,8 +209,8 @@ TEST(PickPlacePlanner, NoPathWithinTheTimeoutIsTimeout) {
 TEST(PickPlacePlanner, JointLegAroundAWallIsFoundAndDenselyValid) {
   const PickPlacePlanner& p = planner();
   const auto& k = p.kinematics();
-  const ArmJoints a = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, 0.15, 0.10}, 0)), cell()->home);
-  const ArmJoints b = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, -0.15, 0.10}, 0)), a);
+  const ArmJoints a = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, 0.20, 0.10}, 0)), cell()->home);
+  const ArmJoints b = *k.nearest(p.flangeFor(PickPlacePlanner::topDownTcp({0.40, -0.20, 0.10}, 0)), a);
   const auto wall = collision::makeBox("wall", {0.40, 0.0, 0.15}, {0.5, 0.01, 0.3});
   const auto world = p.fixedWorld().withScene({wall});
   const auto leg = p.planJointLeg("approach", world, a, b, 0.05, 1);

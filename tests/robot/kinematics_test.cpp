@@ -29,7 +29,8 @@ double angleDistance(double a, double b) {
 }
 
 const RobotModel& ur5() {
-  static const RobotModel m = RobotModel::fromUrdfFile(std::string(FEWGRASP_SOURCE_DIR) + "/robots/ur5/ur5.urdf");
+  static const RobotModel m = RobotModel::fromUrdfFile(std::string(FEWGRASP_SOURCE_DIR) + "/robots/ur5/ur5.urdf",
+                                                         ChainNames{"base", "tool0", "tcp"});
   return m;
 }
 

@@ -103,7 +103,7 @@ TEST(RobotConfig, SkewCameraAxesAreRefused) {
 }
 
 TEST(RobotConfig, DisabledPairWithUnknownLinkNamesIt) {
-  const auto f = variant("- [base_link, shoulder_link]", "- [base_link, shoulder]", "bad_pair");
+  const auto f = variant("- [base_link_inertia, shoulder_link]", "- [base_link_inertia, shoulder]", "bad_pair");
   const std::string e = errorOf(f);
   EXPECT_THAT(e, HasSubstr("collision.disabled_pairs[0]"));
   EXPECT_THAT(e, HasSubstr("'shoulder' is no link"));

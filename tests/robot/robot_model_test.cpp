@@ -12,6 +12,8 @@ using ::testing::HasSubstr;
 namespace {
 
 const std::string kUrdf = std::string(FEWGRASP_SOURCE_DIR) + "/robots/ur5/ur5.urdf";
+/// The shipped UR5 is rooted at the official `base` frame (robots/ur5/ur5.urdf).
+const ChainNames kUr5Chain{"base", "tool0", "tcp"};
 
 std::string errorOf(const std::string& xml, const ChainNames& chain = {}) {
   try {
@@ -35,7 +37,7 @@ const char* kShort = R"(<robot name="r">
 }  // namespace
 
 TEST(RobotModel, LoadsTheUr5WithLimitsFromReference) {
-  const RobotModel m = RobotModel::fromUrdfFile(kUrdf);
+  const RobotModel m = RobotModel::fromUrdfFile(kUrdf, kUr5Chain);
   ASSERT_EQ(m.jointNames().size(), 6u);
   EXPECT_EQ(m.jointNames()[0], "shoulder_pan_joint");
   EXPECT_EQ(m.jointNames()[5], "wrist_3_joint");
@@ -51,7 +53,7 @@ TEST(RobotModel, LoadsTheUr5WithLimitsFromReference) {
 }
 
 TEST(RobotModel, FingerInnerFacesAreHalfTheOpeningFromTheTcp) {
-  const RobotModel m = RobotModel::fromUrdfFile(kUrdf);
+  const RobotModel m = RobotModel::fromUrdfFile(kUrdf, kUr5Chain);
   RobotData data(m);
   const JointVector q = (JointVector() << 0.2, -1.4, 1.3, -1.5, -1.57, 0.3).finished();
   for (double opening : {0.0, 0.04, 0.085}) {
