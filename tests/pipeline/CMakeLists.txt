@@ -1,3 +1,3 @@
-fewgrasp_add_test(test_pipeline SOURCES yaml_config_test.cpp pipeline_test.cpp)
+fewgrasp_add_test(test_pipeline SOURCES yaml_config_test.cpp pipeline_test.cpp yaml_limits_test.cpp)
 target_compile_definitions(test_pipeline PRIVATE FEWGRASP_FIXTURE_DIR="${FEWGRASP_FIXTURE_DIR}")
 add_dependencies(test_pipeline fixture_colour_world)

@@ -120,3 +120,11 @@ TEST(RobotConfig, MissingUrdfNamesTheUrdfFile) {
   const auto f = variant("urdf: ur5.urdf", "urdf: missing.urdf", "missing_urdf");
   EXPECT_THAT(errorOf(f), HasSubstr("missing.urdf: URDF file not found"));
 }
+
+// A camera of 1e8 pixels a side allocated until the process was killed: now a bound.
+TEST(RobotConfig, HugeCameraImageIsRefusedWithItsBound) {
+  const std::string e = errorOf(variant("width: 448", "width: 100000000", "huge_width"));
+  EXPECT_THAT(e, HasSubstr("camera.width"));
+  EXPECT_THAT(e, HasSubstr("100000000"));
+  EXPECT_THAT(e, HasSubstr("[16, 4096]"));
+}

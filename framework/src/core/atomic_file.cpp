@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/core/input_file.h"
 
 namespace fs = std::filesystem;
 
@@ -48,11 +49,7 @@ void writePngAtomically(const fs::path& path, const cv::Mat& image) {
 }
 
 std::string readTextFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return readBoundedFile(path, kMaxTextFileBytes);
 }
 
 }  // namespace fewgrasp

@@ -1,5 +1,6 @@
 #include "fewgrasp/dataset/check.h"
 
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -8,6 +9,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/core/input_file.h"
 #include "fewgrasp/core/progress.h"
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/pipeline/diagnostics.h"
@@ -58,9 +61,14 @@ cv::Mat readImage(Checker& c, const fs::path& f, int type, const char* what, con
     c.add(f, "file is missing");
     return {};
   }
-  cv::Mat m = cv::imread(f.string(), cv::IMREAD_UNCHANGED);
-  if (m.empty()) {
-    c.add(f, "cannot read the image (not a PNG or damaged)");
+  cv::Mat m;
+  try {
+    m = readPngBounded(f, cv::IMREAD_UNCHANGED);
+  } catch (const InputError& e) {
+    // readPngBounded's message starts with the file name, which add() prints already.
+    const std::string what_went_wrong = e.what();
+    const std::string prefix = f.string() + ": ";
+    c.add(f, what_went_wrong.rfind(prefix, 0) == 0 ? what_went_wrong.substr(prefix.size()) : what_went_wrong);
     return {};
   }
   if (m.type() != type) {

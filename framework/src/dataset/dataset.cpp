@@ -7,6 +7,7 @@
 
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/core/input_file.h"
 #include "format.h"
 
 namespace fs = std::filesystem;
@@ -54,9 +55,7 @@ namespace {
 
 cv::Mat readPng(const fs::path& file, int flags) {
   if (!fs::exists(file)) throw InputError(file.string() + ": file is missing");
-  cv::Mat m = cv::imread(file.string(), flags);
-  if (m.empty()) throw InputError(file.string() + ": cannot read the image (not a PNG or damaged)");
-  return m;
+  return readPngBounded(file, flags);
 }
 
 }  // namespace

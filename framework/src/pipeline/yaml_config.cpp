@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "fewgrasp/core/atomic_file.h"
+#include "fewgrasp/core/input_file.h"
 
 namespace fs = std::filesystem;
 using fewgrasp::plugin::ParamSpec;
@@ -39,6 +40,45 @@ bool parseBool(const YAML::Node& n, bool& out) {
   return YAML::convert<bool>::decode(n, out);
 }
 
+/// yaml-cpp keeps an alias as a second reference to one node, so a few lines of aliases can
+/// stand for billions of nodes to anything that walks the tree ("billion laughs"), and deep
+/// nesting makes every recursive walk deep. Both are refused before anything walks the
+/// document; the walk here is iterative and stops at the budget.
+void checkYamlShape(const YAML::Node& root, const fs::path& file) {
+  struct Item {
+    YAML::Node node;
+    int depth;
+  };
+  std::vector<Item> stack{{root, 1}};
+  std::size_t visited = 0;
+  auto refuse = [&](const YAML::Node& at, const std::string& message) {
+    Diagnostic d;
+    d.file = file;
+    const YAML::Mark m = at.Mark();
+    d.line = m.is_null() ? 0 : m.line + 1;
+    d.column = m.is_null() ? 0 : m.column + 1;
+    d.message = message;
+    throw ValidationError({d});
+  };
+  while (!stack.empty()) {
+    const Item item = stack.back();
+    stack.pop_back();
+    if (++visited > kMaxYamlNodes)
+      refuse(item.node, "YAML document expands to more than " + std::to_string(kMaxYamlNodes) +
+                            " nodes (an alias counts each time it is used); expected a smaller document");
+    if (item.depth > kMaxYamlDepth)
+      refuse(item.node, "YAML nested deeper than " + std::to_string(kMaxYamlDepth) + " levels; expected a flatter document");
+    if (item.node.IsSequence()) {
+      for (const YAML::Node& child : item.node) stack.push_back({child, item.depth + 1});
+    } else if (item.node.IsMap()) {
+      for (const auto& kv : item.node) {
+        stack.push_back({kv.first, item.depth + 1});
+        stack.push_back({kv.second, item.depth + 1});
+      }
+    }
+  }
+}
+
 std::string show(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
   if (n.IsSequence()) return "a list";
@@ -49,8 +89,17 @@ std::string show(const YAML::Node& n) {
 }  // namespace
 
 YamlConfig YamlConfig::parse(const std::string& text, const fs::path& file) {
+  if (text.size() > kMaxYamlFileBytes) {
+    Diagnostic d;
+    d.file = file;
+    d.message = "YAML document of " + std::to_string(text.size()) + " bytes; expected at most " +
+                std::to_string(kMaxYamlFileBytes >> 20) + " MiB";
+    throw ValidationError({d});
+  }
   try {
-    return YamlConfig(YAML::Load(text), file);
+    YAML::Node root = YAML::Load(text);
+    checkYamlShape(root, file);
+    return YamlConfig(std::move(root), file);
   } catch (const YAML::Exception& e) {
     Diagnostic d;
     d.file = file;
@@ -62,7 +111,8 @@ YamlConfig YamlConfig::parse(const std::string& text, const fs::path& file) {
 }
 
 YamlConfig YamlConfig::load(const fs::path& file) {
-  return parse(readTextFile(file), fs::absolute(file));
+  // Bounded before reading: a FIFO or a 50 MB file is refused at once (core/input_file.h).
+  return parse(readBoundedFile(file, kMaxYamlFileBytes), fs::absolute(file));
 }
 
 void YamlConfig::problem(const YAML::Node& node, const std::string& key, const std::string& message) {

@@ -27,8 +27,9 @@ ParamSchema robotSchema() {
 
 ParamSchema cameraSchema() {
   ParamSchema s;
-  s.integer("width", std::nullopt, "image width (px)").atLeast(1);
-  s.integer("height", std::nullopt, "image height (px)").atLeast(1);
+  // Bounded like the world's images: the renderer allocates width x height per view.
+  s.integer("width", std::nullopt, "image width (px)").range(16, 4096);
+  s.integer("height", std::nullopt, "image height (px)").range(16, 4096);
   s.number("fx", std::nullopt, "focal length x (px)").atLeast(1e-9);
   s.number("fy", std::nullopt, "focal length y (px)").atLeast(1e-9);
   s.number("cx", std::nullopt, "principal point x (px)");

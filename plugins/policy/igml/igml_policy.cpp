@@ -16,8 +16,8 @@ plugin::ParamSchema IgmlPolicy::schema(Variant variant) {
   s.text("input", std::string("rgbd"), "input channels").oneOf({"rgb", "rgbd"});
   s.integer("branches", 2, "object branches: 2 (o1, o2) or 1 (single-object tasks)").range(1, 2);
   s.text("norm", std::string("none"), "normalisation, identical in training and at test: batch statistics of each call, per-image statistics, or none").oneOf({"batch", "image", "none"});
-  s.integers("compact_channels", std::vector<std::int64_t>{16, 32, 64, 64}, "compact backbone: channels of its four conv groups").atLeast(1);
-  s.integer("head_channels", 64, "hidden channels of the head (the authors use 256 with resnet50_40)").atLeast(1);
+  s.integers("compact_channels", std::vector<std::int64_t>{16, 32, 64, 64}, "compact backbone: channels of its four conv groups").range(1, 1024);
+  s.integer("head_channels", 64, "hidden channels of the head (the authors use 256 with resnet50_40)").range(1, 1024);
   s.integer("inner_steps", 1, "gradient steps of fast adaptation").range(0, 1000);
   s.number("inner_lr", 0.06, "inner learning rate η (ignored when the checkpoint holds learned rates)").range(0, 100);
   s.text("adapt", std::string("head"), "parameters adapted by the inner loop: the head (as the authors) or all").oneOf({"head", "all"});
