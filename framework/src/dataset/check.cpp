@@ -104,7 +104,8 @@ void checkGrasp(Checker& c, const fs::path& f, const std::string& where, const G
       const double w_m = camera->pixelsToMetres(p.width_px, z);
       if (w_m > 0.0875)
         c.add(f, where + ": width " + detail::num(p.width_px, 2) + " px is " + detail::num(w_m * 1000, 1) +
-                     " mm at depth " + detail::num(z, 3) + " m; expected at most 85 mm (the gripper stroke)", line);
+                     " mm at depth " + detail::num(z, 3) + " m; expected at most 87.5 mm (the 85 mm gripper stroke plus 2.5 mm for "
+                     "depth and pixel rounding)", line);
     }
   }
   if (g.second_point_px) {
