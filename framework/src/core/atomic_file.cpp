@@ -48,6 +48,8 @@ void writePngAtomically(const fs::path& path, const cv::Mat& image) {
   });
 }
 
+// A regular file of at most kMaxTextFileBytes (core/input_file.h): FIFOs and huge files are
+// refused before reading.
 std::string readTextFile(const fs::path& path) {
   return readBoundedFile(path, kMaxTextFileBytes);
 }

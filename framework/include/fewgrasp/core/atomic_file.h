@@ -18,8 +18,7 @@ void writeTextAtomically(const std::filesystem::path& path, const std::string& t
 /// PNG written atomically (8-bit 1/3/4 channels or 16-bit 1 channel). Colour images are
 /// given in R-G-B order, as everywhere in fewgrasp.
 void writePngAtomically(const std::filesystem::path& path, const cv::Mat& image);
-/// Reads a whole text file (a regular file of at most kMaxTextFileBytes, core/input_file.h);
-/// throws InputError naming the file if it cannot be read.
+/// Reads a whole text file; throws InputError naming the file if it cannot be read.
 std::string readTextFile(const std::filesystem::path& path);
 
 }  // namespace fewgrasp
