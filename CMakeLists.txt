@@ -13,6 +13,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FEWGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FEWGRASP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 option(FEWGRASP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FEWGRASP_BUILD_BENCH "Build the Google Benchmark targets" ON)
 

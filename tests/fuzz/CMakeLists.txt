@@ -1,0 +1,32 @@
+# libFuzzer harnesses, built only with -DFEWGRASP_FUZZ=ON and clang (scripts/fuzz.sh does both
+# in build-fuzz/ and runs them on the seeds in corpus/<harness>/). Every harness feeds one
+# reader of user files and accepts only fewgrasp's InputError as the answer to bad input.
+if(NOT FEWGRASP_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "FEWGRASP_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
+endif()
+
+function(fewgrasp_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "LIBRARIES" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE fewgrasp ${F_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/dataset)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  list(APPEND FEWGRASP_FUZZERS ${name})
+  set(FEWGRASP_FUZZERS ${FEWGRASP_FUZZERS} PARENT_SCOPE)
+endfunction()
+
+fewgrasp_add_fuzzer(fuzz_pipeline_yaml)
+fewgrasp_add_fuzzer(fuzz_dataset_label)
+fewgrasp_add_fuzzer(fuzz_dataset_task)
+fewgrasp_add_fuzzer(fuzz_good_grasps_csv)
+fewgrasp_add_fuzzer(fuzz_urdf)
+fewgrasp_add_fuzzer(fuzz_robot_yaml)
+fewgrasp_add_fuzzer(fuzz_png LIBRARIES opencv::imgcodecs)
+if(TARGET fewgrasp_learning)
+  fewgrasp_add_fuzzer(fuzz_checkpoint LIBRARIES fewgrasp_learning)
+endif()
+add_custom_target(fuzzers DEPENDS ${FEWGRASP_FUZZERS})

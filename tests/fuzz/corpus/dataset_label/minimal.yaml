@@ -1,0 +1,5 @@
+format_version: 1
+id: e000
+clutter: N
+noise: false
+objects: []

@@ -1,0 +1,63 @@
+# fewgrasp robot cell: UR5 (CB3) with an 85 mm parallel gripper over a tabletop.
+# Robot frame: the official UR5 `base` frame (ur_description; the UR controller's base, which
+# is base_link turned by pi about z), table top at z = 0, x forward, z up. Everything below is
+# expressed in it.
+robot:
+  urdf: ur5.urdf
+  base_link: base          # URDF root and planning frame (see the URDF header)
+  tip_link: tool0          # the flange (DH frame 6), where analytic IK is solved
+  tcp_link: tcp            # centre of the finger tips, 0.15 m along tool0 z
+  # Home: the arm folded up over the -y side, clear of the camera's view of the workspace.
+  home: [-1.5708, -1.9, 1.9, -1.5708, -1.5708, 0.0]
+  # Not in the URDF (URDF has no acceleration limits); a conservative value for planning.
+  acceleration_limits: [3.14159, 3.14159, 3.14159, 3.14159, 3.14159, 3.14159]
+
+# The top-down camera the synthetic world renders from (same pose as camera_optical_frame
+# in the URDF). Axes are the camera's axes expressed in the robot frame.
+camera:
+  width: 448
+  height: 448
+  fx: 680
+  fy: 680
+  cx: 224
+  cy: 224
+  position: [0.45, 0.0, 0.60]
+  x_axis: [0, -1, 0]
+  y_axis: [-1, 0, 0]
+  z_axis: [0, 0, -1]
+
+# What the camera sees of the table.
+workspace:
+  x_range: [0.25, 0.65]
+  y_range: [-0.20, 0.20]
+
+# Open bin for placing, to the -y side of the workspace (outside the camera's view).
+bin:
+  centre: [0.45, -0.40, 0.0]
+  size: [0.30, 0.20, 0.12]
+  wall: 0.01
+
+obstacles:
+  - {name: table, centre: [0.30, 0.0, -0.025], size: [1.40, 1.60, 0.05]}
+  # Camera housing above the optical centre, and its mount reaching back to a post.
+  - {name: camera_body, centre: [0.45, 0.0, 0.625], size: [0.06, 0.12, 0.05]}
+
+collision:
+  # Adjacent links only (their primitives overlap at the joints); every other pair is checked.
+  disabled_pairs:
+    - [base_link_inertia, shoulder_link]
+    # Not adjacent, but ur5_moveit_config's SRDF disables it too ("Never"): the upper arm's
+    # lift housing turns about the lift axis 2.6 mm above the real base, and the fitted
+    # cylinders (each at least 2.5 mm outside its mesh) overlap there in every pose.
+    - [base_link_inertia, upper_arm_link]
+    - [shoulder_link, upper_arm_link]
+    - [upper_arm_link, forearm_link]
+    - [forearm_link, wrist_1_link]
+    - [wrist_1_link, wrist_2_link]
+    - [wrist_2_link, wrist_3_link]
+    - [wrist_3_link, gripper_base]
+    - [gripper_base, left_finger]
+    - [gripper_base, right_finger]
+    - [left_finger, right_finger]
+  allowed_contacts:
+    - [base_link_inertia, table]
