@@ -1,4 +1,7 @@
 // Reading the URDF: a good one gives the expected tree, bad ones give clear errors.
+#include <fstream>
+#include <iterator>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -109,4 +112,19 @@ TEST(RobotModel, ContinuousJointIsRefused) {
   std::string xml = kShort;
   xml.replace(xml.find("type=\"revolute\""), 15, "type=\"continuous\"");
   EXPECT_THAT(errorOf(xml), HasSubstr("joint 'j1': unsupported type"));
+}
+
+// Found by tests/fuzz/fuzz_urdf: two joints that make wrist_2 and wrist_3 each other's parent
+// leaked urdfdom's model (a shared_ptr cycle) and only failed later as "tip not found".
+TEST(RobotModel, JointCycleIsRefusedNamingTheLinks) {
+  std::ifstream in(kUrdf);
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "<parent link=\"wrist_1_link\"/>\n    <child link=\"wrist_2_link\"/>";
+  const auto at = xml.find(from);
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, from.size(), "<parent link=\"wrist_3_link\"/>\n    <child link=\"wrist_2_link\"/>");
+  const std::string e = errorOf(xml, kUr5Chain);
+  EXPECT_THAT(e, HasSubstr("not reachable from the root 'base'"));
+  EXPECT_THAT(e, HasSubstr("wrist_2_link"));
+  EXPECT_THAT(e, HasSubstr("wrist_3_link"));
 }

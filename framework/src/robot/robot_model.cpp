@@ -104,6 +104,19 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
     throw InputError(source + ": invalid URDF: urdfdom could not parse it (its reason is logged "
                      "just above); expected a well-formed <robot> with links and joints");
   }
+  // urdfdom links parents to children by shared_ptr, so joints that form a cycle (a link its
+  // own ancestor) make a reference cycle that outlives the model: cut every link's child
+  // lists when this function returns, whatever it returns (found by tests/fuzz/fuzz_urdf).
+  struct CutChildLinks {
+    urdf::ModelInterface& model;
+    ~CutChildLinks() {
+      for (auto& [name, link] : model.links_) {
+        if (!link) continue;
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+    }
+  } cut_child_links{*urdf};
   const urdf::LinkConstSharedPtr root = urdf->getRoot();
   if (!root) throw InputError(source + ": invalid URDF: no root link");
 
@@ -140,6 +153,13 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
         for (const auto& child : link->child_links) visit(child, index);
       };
   visit(root, -1);
+  if (m.links_.size() != urdf->links_.size()) {
+    std::vector<std::string> unreached;
+    for (const auto& [name, link] : urdf->links_)
+      if (m.linkIndex(name) < 0) unreached.push_back(name);
+    throw InputError(source + ": invalid URDF: link(s) " + joinNames(unreached) + " not reachable from the root '" +
+                     root->name + "' (their joints form a cycle); expected one tree");
+  }
 
   std::vector<std::string> link_names;
   for (const auto& l : m.links_) link_names.push_back(l.name);
