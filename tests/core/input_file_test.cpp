@@ -55,7 +55,7 @@ TEST(InputFile, FifoIsRefusedBeforeItIsOpened) {
 
 TEST(InputFile, FolderAndMissingFileAreRefused) {
   EXPECT_THAT(errorOf([&] { readBoundedFile(fs::temp_directory_path()); }), HasSubstr("is a folder"));
-  EXPECT_THAT(errorOf([&] { readBoundedFile("/nonexistent/x.yaml"); }), HasSubstr("file not found"));
+  EXPECT_THAT(errorOf([&] { readBoundedFile("/nonexistent/x.yaml"); }), HasSubstr("cannot open file for reading (no such file)"));
 }
 
 TEST(InputFile, FileOverItsBoundIsRefusedWithSizeAndBound) {

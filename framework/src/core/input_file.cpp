@@ -35,7 +35,7 @@ std::uintmax_t requireRegularFile(const fs::path& path, std::uintmax_t max_bytes
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);  // follows symlinks: a link to a FIFO is a FIFO
   if (ec || st.type() == fs::file_type::not_found)
-    throw InputError(path.string() + ": file not found");
+    throw InputError(path.string() + ": cannot open file for reading (no such file)");
   if (st.type() != fs::file_type::regular)
     throw InputError(path.string() + ": is " + kindOf(st.type()) + "; expected a regular file");
   const std::uintmax_t size = fs::file_size(path, ec);
