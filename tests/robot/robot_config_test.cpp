@@ -103,7 +103,7 @@ TEST(RobotConfig, SkewCameraAxesAreRefused) {
 }
 
 TEST(RobotConfig, DisabledPairWithUnknownLinkNamesIt) {
-  const auto f = variant("- [base_link, shoulder_link]", "- [base_link, shoulder]", "bad_pair");
+  const auto f = variant("- [base_link_inertia, shoulder_link]", "- [base_link_inertia, shoulder]", "bad_pair");
   const std::string e = errorOf(f);
   EXPECT_THAT(e, HasSubstr("collision.disabled_pairs[0]"));
   EXPECT_THAT(e, HasSubstr("'shoulder' is no link"));
@@ -119,4 +119,12 @@ TEST(RobotConfig, HomeOutsideLimitsIsRefused) {
 TEST(RobotConfig, MissingUrdfNamesTheUrdfFile) {
   const auto f = variant("urdf: ur5.urdf", "urdf: missing.urdf", "missing_urdf");
   EXPECT_THAT(errorOf(f), HasSubstr("missing.urdf: URDF file not found"));
+}
+
+// A camera of 1e8 pixels a side allocated until the process was killed: now a bound.
+TEST(RobotConfig, HugeCameraImageIsRefusedWithItsBound) {
+  const std::string e = errorOf(variant("width: 448", "width: 100000000", "huge_width"));
+  EXPECT_THAT(e, HasSubstr("camera.width"));
+  EXPECT_THAT(e, HasSubstr("100000000"));
+  EXPECT_THAT(e, HasSubstr("[16, 4096]"));
 }

@@ -1,4 +1,7 @@
 // Reading the URDF: a good one gives the expected tree, bad ones give clear errors.
+#include <fstream>
+#include <iterator>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -12,6 +15,8 @@ using ::testing::HasSubstr;
 namespace {
 
 const std::string kUrdf = std::string(FEWGRASP_SOURCE_DIR) + "/robots/ur5/ur5.urdf";
+/// The shipped UR5 is rooted at the official `base` frame (robots/ur5/ur5.urdf).
+const ChainNames kUr5Chain{"base", "tool0", "tcp"};
 
 std::string errorOf(const std::string& xml, const ChainNames& chain = {}) {
   try {
@@ -35,7 +40,7 @@ const char* kShort = R"(<robot name="r">
 }  // namespace
 
 TEST(RobotModel, LoadsTheUr5WithLimitsFromReference) {
-  const RobotModel m = RobotModel::fromUrdfFile(kUrdf);
+  const RobotModel m = RobotModel::fromUrdfFile(kUrdf, kUr5Chain);
   ASSERT_EQ(m.jointNames().size(), 6u);
   EXPECT_EQ(m.jointNames()[0], "shoulder_pan_joint");
   EXPECT_EQ(m.jointNames()[5], "wrist_3_joint");
@@ -51,7 +56,7 @@ TEST(RobotModel, LoadsTheUr5WithLimitsFromReference) {
 }
 
 TEST(RobotModel, FingerInnerFacesAreHalfTheOpeningFromTheTcp) {
-  const RobotModel m = RobotModel::fromUrdfFile(kUrdf);
+  const RobotModel m = RobotModel::fromUrdfFile(kUrdf, kUr5Chain);
   RobotData data(m);
   const JointVector q = (JointVector() << 0.2, -1.4, 1.3, -1.5, -1.57, 0.3).finished();
   for (double opening : {0.0, 0.04, 0.085}) {
@@ -107,4 +112,19 @@ TEST(RobotModel, ContinuousJointIsRefused) {
   std::string xml = kShort;
   xml.replace(xml.find("type=\"revolute\""), 15, "type=\"continuous\"");
   EXPECT_THAT(errorOf(xml), HasSubstr("joint 'j1': unsupported type"));
+}
+
+// Found by tests/fuzz/fuzz_urdf: two joints that make wrist_2 and wrist_3 each other's parent
+// leaked urdfdom's model (a shared_ptr cycle) and only failed later as "tip not found".
+TEST(RobotModel, JointCycleIsRefusedNamingTheLinks) {
+  std::ifstream in(kUrdf);
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "<parent link=\"wrist_1_link\"/>\n    <child link=\"wrist_2_link\"/>";
+  const auto at = xml.find(from);
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, from.size(), "<parent link=\"wrist_3_link\"/>\n    <child link=\"wrist_2_link\"/>");
+  const std::string e = errorOf(xml, kUr5Chain);
+  EXPECT_THAT(e, HasSubstr("not reachable from the root 'base'"));
+  EXPECT_THAT(e, HasSubstr("wrist_2_link"));
+  EXPECT_THAT(e, HasSubstr("wrist_3_link"));
 }

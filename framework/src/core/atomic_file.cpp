@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/core/input_file.h"
 
 namespace fs = std::filesystem;
 
@@ -47,12 +48,10 @@ void writePngAtomically(const fs::path& path, const cv::Mat& image) {
   });
 }
 
+// A regular file of at most kMaxTextFileBytes (core/input_file.h): FIFOs and huge files are
+// refused before reading.
 std::string readTextFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return readBoundedFile(path, kMaxTextFileBytes);
 }
 
 }  // namespace fewgrasp

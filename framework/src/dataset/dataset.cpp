@@ -7,6 +7,7 @@
 
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/core/input_file.h"
 #include "format.h"
 #include "png_header.h"
 
