@@ -159,3 +159,88 @@ TEST(SimulatedArm, ClosingCentresTheObjectBetweenTheFingers) {
   const PlaceResult p = arm.place(s, {0.5, 0.1}, kAcrossX);
   EXPECT_NEAR(p.pose.y, 0.1, 0.0006);
 }
+
+namespace {
+
+// A 20 mm peg held across its shaft at its designated point, and a block whose 26 mm hole
+// (or `hole_r` half-side) is at (0.50, -0.05).
+struct PegAndHole {
+  world::Scene scene;
+  SimulatedArm arm;
+  std::size_t block = 0;
+  Eigen::Vector2d hole{0.50, -0.05};
+  Eigen::Vector3d tip;  // turned offset of the tip from the TCP
+
+  explicit PegAndHole(double peg_d = 0.02, double hole_r = 0.013, GripperModel gripper = {}) : arm(gripper) {
+    scene.add(peg("peg", peg_d), {0.40, 0.10, 0.0, 0.0});
+    scene.add(holeBlock("block", hole_r), {hole.x(), hole.y(), 0.0, 0.0});
+    const auto held = arm.grasp(scene, grasp(0.39, 0.10, peg_d / 2, kAcrossX, peg_d + 0.014));
+    EXPECT_TRUE(held.held()) << held.reason;
+    block = std::size_t(scene.find("block"));
+    tip = arm.turnedOffset({0.037, 0.0}, +1);  // closing along +y, the side left of it (-x) goes up: the tip down
+  }
+};
+
+}  // namespace
+
+TEST(SimulatedArmInsert, APegHeldThreeMillimetresOffStillInsertsThroughTheSpiralSearch) {
+  PegAndHole t;
+  // Aimed with an in-hand estimate 3 mm wrong: the tip comes down 3 mm from the centre.
+  const Eigen::Vector2d tcp = t.hole - t.tip.head<2>() + Eigen::Vector2d(0.0021, -0.0021);
+  const InsertResult r = t.arm.insert(t.scene, t.block, tcp, +1, InsertTolerance{}, InsertSearch{});
+  EXPECT_EQ(r.status, InsertStatus::Inserted) << r.reason;
+  EXPECT_NEAR(r.contact_error_m, 0.003, 1e-4);
+  EXPECT_GT(r.search_time_s, 0.0);
+  EXPECT_LE(r.search_time_s, InsertSearch{}.max_time_s);
+  EXPECT_LE(r.position_error_m, 0.003 - 0.001 + 1e-9);  // centred by the hole's walls to within the clearance
+  EXPECT_FALSE(t.arm.holding());
+  EXPECT_NEAR(t.scene.surfaceHeightAt(t.hole), 0.08, 0.002);  // it stands in the hole
+}
+
+TEST(SimulatedArmInsert, WithoutTheSearchTheSameThreeMillimetresMissTheHole) {
+  PegAndHole t;
+  const Eigen::Vector2d tcp = t.hole - t.tip.head<2>() + Eigen::Vector2d(0.0021, -0.0021);
+  const InsertResult r = t.arm.insert(t.scene, t.block, tcp, +1, InsertTolerance{});
+  EXPECT_EQ(r.status, InsertStatus::Offset) << r.reason;
+  EXPECT_EQ(toString(r.status), "off_hole");
+  EXPECT_DOUBLE_EQ(r.search_time_s, 0.0);
+}
+
+TEST(SimulatedArmInsert, ATipBeyondTheSearchRadiusIsOffTheHoleWithinTheTimeBound) {
+  PegAndHole t;
+  const Eigen::Vector2d tcp = t.hole - t.tip.head<2>() + Eigen::Vector2d(0.010, 0.0);
+  InsertSearch search;
+  const InsertResult r = t.arm.insert(t.scene, t.block, tcp, +1, InsertTolerance{}, search);
+  EXPECT_EQ(r.status, InsertStatus::Offset) << r.reason;
+  EXPECT_LE(r.search_time_s, search.max_time_s);
+  EXPECT_GT(r.search_path_m, 0.0);
+  EXPECT_FALSE(t.arm.holding());  // released where it came down
+}
+
+TEST(SimulatedArmInsert, AJammedPegIsReportedAsJammedNotAsSuccess) {
+  PegAndHole t(0.03, 0.013);  // 30 mm peg, 26 mm hole
+  const Eigen::Vector2d tcp = t.hole - t.tip.head<2>() + Eigen::Vector2d(0.0, 0.003);
+  const InsertResult r = t.arm.insert(t.scene, t.block, tcp, +1, InsertTolerance{}, InsertSearch{});
+  EXPECT_EQ(r.status, InsertStatus::Jammed) << r.reason;
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.reason.find("wider than the hole"), std::string::npos) << r.reason;
+  // Released where it came down: it lies across the block, it does not stand in the hole.
+  const auto& peg_now = t.scene.objects[std::size_t(t.scene.find("peg"))];
+  EXPECT_NEAR(peg_now.model->height(), 0.03, 1e-9);
+}
+
+TEST(SimulatedArmInsert, AContactForceBeyondTheGripsFrictionDropsThePeg) {
+  GripperModel weak;
+  weak.grip_force_n = 8;  // the pads hold 2 * 0.5 * 8 = 8 N along the peg
+  PegAndHole t(0.02, 0.013, weak);
+  const InsertResult r = t.arm.insert(t.scene, t.block, t.hole - t.tip.head<2>(), +1, InsertTolerance{}, InsertSearch{});
+  EXPECT_EQ(r.status, InsertStatus::Dropped) << r.reason;
+  EXPECT_NEAR(r.axial_hold_n, 8.0, 1e-9);
+}
+
+TEST(SimulatedArmInsert, ASearchWithANegativeTimeIsMisuse) {
+  PegAndHole t;
+  InsertSearch bad;
+  bad.max_time_s = -1;
+  EXPECT_THROW(t.arm.insert(t.scene, t.block, t.hole, +1, InsertTolerance{}, bad), UsageError);
+}

@@ -132,4 +132,71 @@ std::optional<HoleEstimate> locateHole(const RgbdImage& view, double max_radius_
   return e;
 }
 
+std::optional<HoleEstimate> refineHoleRim(const RgbdImage& view, const HoleEstimate& coarse, double max_radius_m) {
+  const Eigen::Vector2d px = view.camera.robotToPixel(Eigen::Vector3d(coarse.centre.x(), coarse.centre.y(), coarse.rim_height_m));
+  const double d = view.camera.depthOf(Eigen::Vector3d(coarse.centre.x(), coarse.centre.y(), coarse.rim_height_m));
+  const int R = int(std::ceil(view.camera.metresToPixels(max_radius_m + 0.005, d))) + 2;
+  const cv::Rect window =
+      cv::Rect(int(px.x()) - R, int(px.y()) - R, 2 * R + 1, 2 * R + 1) & cv::Rect(0, 0, view.width(), view.height());
+  if (window.empty()) return std::nullopt;
+  // Heights in the window; the top face is within 3 mm of the rim's height.
+  cv::Mat h(window.size(), CV_32FC1);
+  std::vector<Eigen::Vector2d> xy(std::size_t(window.area()));
+  for (int v = 0; v < window.height; ++v)
+    for (int u = 0; u < window.width; ++u) {
+      const float dd = view.depth.at<float>(window.y + v, window.x + u);
+      if (!(dd > 0)) { h.at<float>(v, u) = std::nanf(""); continue; }
+      const Eigen::Vector3d p = view.camera.pixelToRobot(window.x + u, window.y + v, dd);
+      h.at<float>(v, u) = float(p.z());
+      xy[std::size_t(v * window.width + u)] = p.head<2>();
+    }
+  const float top = float(coarse.rim_height_m);
+  std::vector<Eigen::Vector2d> edge;
+  for (int v = 1; v + 1 < window.height; ++v)
+    for (int u = 1; u + 1 < window.width; ++u) {
+      const float z = h.at<float>(v, u);
+      if (std::isnan(z) || z < top - 0.003f) continue;
+      bool lower = false;
+      for (const auto& [du, dv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const float q = h.at<float>(v + dv, u + du);
+        lower = lower || (!std::isnan(q) && q < top - 0.003f);  // off the top face
+      }
+      if (lower) edge.push_back(xy[std::size_t(v * window.width + u)]);
+    }
+  HoleEstimate e = coarse;
+  Eigen::Vector2d c = coarse.centre.head<2>();
+  constexpr int kBins = 72;
+  for (int pass = 0; pass < 4; ++pass) {
+    std::vector<double> nearest(kBins, max_radius_m);
+    std::vector<std::optional<Eigen::Vector2d>> at(kBins);
+    for (const auto& p : edge) {
+      const Eigen::Vector2d r = p - c;
+      const int bin = int(std::floor((std::atan2(r.y(), r.x()) + M_PI) / (2 * M_PI) * kBins)) % kBins;
+      if (r.norm() < nearest[std::size_t(bin)]) { nearest[std::size_t(bin)] = r.norm(); at[std::size_t(bin)] = p; }
+    }
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& p : at)
+      if (p) pts.push_back(*p);
+    if (int(pts.size()) < kBins / 2) return std::nullopt;
+    // Kasa: x^2 + y^2 = 2 a x + 2 b y + k, linear least squares in (a, b, k), about c.
+    Eigen::MatrixXd A(pts.size(), 3);
+    Eigen::VectorXd rhs(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector2d q = pts[i] - c;
+      A.row(Eigen::Index(i)) << 2 * q.x(), 2 * q.y(), 1.0;
+      rhs(Eigen::Index(i)) = q.squaredNorm();
+    }
+    const Eigen::Vector3d sol = A.colPivHouseholderQr().solve(rhs);
+    c += sol.head<2>();
+    const double radius = std::sqrt(std::max(0.0, sol(2) + sol.head<2>().squaredNorm()));
+    double ss = 0;
+    for (const auto& p : pts) ss += std::pow((p - c).norm() - radius, 2);
+    e.radius_m = radius;
+    e.rim_points = int(pts.size());
+    e.rim_residual_m = std::sqrt(ss / double(pts.size()));
+  }
+  e.centre.head<2>() = c;
+  return e;
+}
+
 }  // namespace fewgrasp::execution

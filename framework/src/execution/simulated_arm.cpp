@@ -25,8 +25,9 @@ std::string toString(InsertStatus s) {
   switch (s) {
     case InsertStatus::Inserted: return "inserted";
     case InsertStatus::Jammed: return "jammed";
-    case InsertStatus::Offset: return "offset";
+    case InsertStatus::Offset: return "off_hole";
     case InsertStatus::Tilted: return "tilted";
+    case InsertStatus::Dropped: return "dropped";
   }
   return "?";
 }
@@ -93,6 +94,22 @@ double freeRadius(const world::ObjectModel& m, const Eigen::Vector2d& p) {
 }
 
 }  // namespace
+
+Eigen::Vector3d turnAboutClosingAxis(const Eigen::Vector3d& v, double closing_yaw_rad, int turn) {
+  checkTurn(turn);
+  return turned(v, {std::cos(closing_yaw_rad), std::sin(closing_yaw_rad), 0.0}, turn);
+}
+
+void InsertSearch::validate() const {
+  auto need = [](bool ok, const char* field, double v, const char* expected) {
+    if (!ok) throw UsageError(fmt::format("InsertSearch: {} = {}; expected {}", field, v, expected));
+  };
+  need(std::isfinite(contact_force_n) && contact_force_n > 0, "contact_force_n", contact_force_n, "a positive force");
+  need(std::isfinite(spiral_pitch_m) && spiral_pitch_m > 0, "spiral_pitch_m", spiral_pitch_m, "a positive pitch");
+  need(std::isfinite(speed_m_s) && speed_m_s > 0, "speed_m_s", speed_m_s, "a positive speed");
+  need(std::isfinite(max_time_s) && max_time_s >= 0, "max_time_s", max_time_s, "a time >= 0");
+  need(std::isfinite(max_radius_m) && max_radius_m >= 0, "max_radius_m", max_radius_m, "a radius >= 0");
+}
 
 SimulatedArm::SimulatedArm(GripperModel gripper) : gripper_(gripper) { gripper_.validate(); }
 
@@ -169,7 +186,15 @@ UprightResult SimulatedArm::placeUpright(world::Scene& scene, const Eigen::Vecto
 
 InsertResult SimulatedArm::insert(world::Scene& scene, std::size_t hole, const Eigen::Vector2d& tcp_xy, int turn,
                                   const InsertTolerance& tol) {
+  InsertSearch single_push;
+  single_push.max_time_s = 0;
+  return insert(scene, hole, tcp_xy, turn, tol, single_push);
+}
+
+InsertResult SimulatedArm::insert(world::Scene& scene, std::size_t hole, const Eigen::Vector2d& tcp_xy, int turn,
+                                  const InsertTolerance& tol, const InsertSearch& search) {
   checkTurn(turn);
+  search.validate();
   const HeldObject h = held();
   if (hole >= scene.objects.size())
     throw UsageError("SimulatedArm::insert: hole object " + std::to_string(hole) + " but the scene has " +
@@ -186,29 +211,83 @@ InsertResult SimulatedArm::insert(world::Scene& scene, std::size_t hole, const E
 
   InsertResult r;
   r.tilt_deg = std::acos(std::clamp(-axis.z(), -1.0, 1.0)) * kRadToDeg;
-  r.position_error_m = (tcp_xy + tip.head<2>() - hole_xy).norm();
+  const Eigen::Vector2d landed = tcp_xy + tip.head<2>();
+  r.contact_error_m = (landed - hole_xy).norm();
+  r.position_error_m = r.contact_error_m;
   r.peg_radius_m = halfWidthAcross(*h.model, *peg_point.second_point, u_obj);
   r.hole_radius_m = freeRadius(*block.model, *hole_point.second_point);
+  // Pushed along its axis, the peg is held by the pads' friction alone.
+  double friction = 1.0;
+  for (const auto& part : h.model->parts)
+    if (part.name == h.part) friction = part.friction;
+  r.axial_hold_n = 2 * friction * gripper_.grip_force_n;
+  const double weight_n = h.model->mass() * 9.81;
+  const double capture = std::min(tol.position_m, r.hole_radius_m);
+  auto liesWhereItCameDown = [&] { r.placed = place(scene, tcp_xy, h.grasp.yaw_rad); };
+
+  if (search.contact_force_n + weight_n > r.axial_hold_n) {
+    r.status = InsertStatus::Dropped;
+    r.reason = fmt::format("on contact the peg was pushed out of the fingers ({:.1f} N of contact and weight, the "
+                           "pads hold {:.1f} N along it)", search.contact_force_n + weight_n, r.axial_hold_n);
+    liesWhereItCameDown();
+    return r;
+  }
   if (r.tilt_deg > tol.angle_deg) {
     r.status = InsertStatus::Tilted;
     r.reason = fmt::format("the peg came down {:.1f} degrees from vertical (at most {:.1f})", r.tilt_deg, tol.angle_deg);
-  } else if (r.position_error_m > tol.position_m) {
-    r.status = InsertStatus::Offset;
-    r.reason = fmt::format("the tip came down {:.1f} mm from the hole's centre (at most {:.1f} mm)",
-                           r.position_error_m * 1000, tol.position_m * 1000);
-  } else if (r.peg_radius_m >= r.hole_radius_m) {
-    r.status = InsertStatus::Jammed;
-    r.reason = fmt::format("the peg ({:.1f} mm across) is wider than the hole ({:.1f} mm)", 2000 * r.peg_radius_m,
-                           2000 * r.hole_radius_m);
-  } else {
-    r.status = InsertStatus::Inserted;
-    r.reason = fmt::format("inserted {:.1f} mm from the centre, {:.1f} degrees from vertical",
-                           r.position_error_m * 1000, r.tilt_deg);
-    held_.reset();
-    r.placed = dropObject(scene, standingModel(*h.model, -u_obj), hole_xy.x(), hole_xy.y(), 0.0);
+    liesWhereItCameDown();
     return r;
   }
-  r.placed = place(scene, tcp_xy, h.grasp.yaw_rad);
+  // The search: pressed on the surface, the tip slides along r = pitch * angle / 2 pi round
+  // where it came down, until it is within the mouth's capture of the hole's centre.
+  bool found = r.contact_error_m <= capture;
+  Eigen::Vector2d at = landed;
+  if (!found && search.max_time_s > 0) {
+    constexpr double kStep = 2.5e-4;  // along the path
+    const double b = search.spiral_pitch_m / (2 * M_PI);
+    double angle = 0, radius = 0;
+    while (!found) {
+      // Advance about kStep along the path: d(angle) = step / sqrt(r^2 + b^2).
+      angle += kStep / std::sqrt(radius * radius + b * b);
+      radius = b * angle;
+      if (radius > search.max_radius_m) break;
+      const Eigen::Vector2d next = landed + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      const double t = (r.search_path_m + (next - at).norm()) / search.speed_m_s;
+      if (t > search.max_time_s) break;
+      r.search_path_m += (next - at).norm();
+      r.search_time_s = t;
+      at = next;
+      found = (at - hole_xy).norm() <= capture;
+    }
+  }
+  if (!found) {
+    r.status = InsertStatus::Offset;
+    r.reason = fmt::format("the tip came down {:.1f} mm from the hole's centre (at most {:.1f} mm)",
+                           r.contact_error_m * 1000, tol.position_m * 1000);
+    if (search.max_time_s > 0)
+      r.reason += fmt::format(" and a {:.1f} s spiral search out to {:.1f} mm did not find it", r.search_time_s,
+                              std::min(search.max_radius_m, r.search_path_m > 0 ? (at - landed).norm() : 0.0) * 1000);
+    liesWhereItCameDown();
+    return r;
+  }
+  r.position_error_m = (at - hole_xy).norm();
+  const std::string searched =
+      r.search_time_s > 0 ? fmt::format(" after a {:.1f} s search ({:.1f} mm slid)", r.search_time_s, r.search_path_m * 1000)
+                          : std::string();
+  if (r.peg_radius_m >= r.hole_radius_m) {
+    r.status = InsertStatus::Jammed;
+    r.reason = fmt::format("the tip found the hole{} but the peg ({:.1f} mm across) is wider than the hole ({:.1f} mm): "
+                           "jammed at its mouth", searched, 2000 * r.peg_radius_m, 2000 * r.hole_radius_m);
+    liesWhereItCameDown();
+    return r;
+  }
+  // In the hole, its walls centre the peg to within the clearance.
+  r.position_error_m = std::min(r.position_error_m, r.hole_radius_m - r.peg_radius_m);
+  r.status = InsertStatus::Inserted;
+  r.reason = fmt::format("inserted{}: came down {:.1f} mm from the centre, {:.1f} degrees from vertical", searched,
+                         r.contact_error_m * 1000, r.tilt_deg);
+  held_.reset();
+  r.placed = dropObject(scene, standingModel(*h.model, -u_obj), hole_xy.x(), hole_xy.y(), 0.0);
   return r;
 }
 

@@ -1,15 +1,18 @@
 #pragma once
-/// @file `upright_place`: two-point grasping (p1 grasp, p2 head) and standing the object up
-/// (paper §IV-F, bottle placement).
+/// @file `upright_place`: two-point grasping and placing the object upright (paper §IV-F).
 #include "fewgrasp/execution/grasp_command.h"
 #include "fewgrasp/execution/gripper.h"
+#include "fewgrasp/execution/pose_refinement.h"
+#include "fewgrasp/execution/pose_run_log.h"
 #include "fewgrasp/executor/executor.h"
 
 namespace fewgrasp::upright_place {
 
-/// Adapts, decodes p1 and p2 of the target, grasps at p1, turns the object 90 degrees about
-/// the closing axis so that the head (the perceived p1 -> p2 direction) goes up, and stands
-/// it on a free spot of the table. Success: it stands head up within the tolerance.
+/// Adapts, decodes p1 and p2, refines them and the object's axis in depth (refusing, before
+/// the arm moves, a pose the depth contradicts), grasps across the refined axis (another
+/// grasp along the body when the planner refuses one: a neighbour or a handle in a finger's
+/// way), turns the object 90 degrees about the closing axis so that the perceived head goes
+/// up and stands it on a free spot; an object that falls over is looked at and grasped again.
 class UprightPlaceExecutor : public Executor {
  public:
   explicit UprightPlaceExecutor(const plugin::Params& params);
@@ -17,12 +20,15 @@ class UprightPlaceExecutor : public Executor {
   EpisodeResult run(ExecutionContext& context) override;
 
  private:
-  int shots_, branch_, frames_;
-  bool adapt_;
-  double threshold_, tolerance_deg_;
+  EpisodeResult attempts(ExecutionContext& context);
+  int shots_, branch_, frames_, max_attempts_, grasp_candidates_;
+  bool adapt_, refine_pose_;
+  double threshold_, tolerance_deg_, candidate_step_m_;
   Eigen::Vector2d place_xy_;
+  execution::PoseRefinementOptions pose_options_;
   execution::GripperModel gripper_;
   execution::CommandOptions command_;
+  execution::PoseRunLog log_{"upright"};
 };
 
 }  // namespace fewgrasp::upright_place

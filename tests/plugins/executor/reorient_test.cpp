@@ -52,6 +52,29 @@ world::Scene pegScene(double peg_d = 0.02) {
   return s;
 }
 
+/// Refuses every grasp within `radius` of `xy` (a neighbour in the way there), accepts others.
+class NearRefusingPlanner : public MotionPlanner {
+ public:
+  NearRefusingPlanner(Eigen::Vector2d xy, double radius) : xy_(xy), radius_(radius) {}
+  std::string describe() const override { return "test planner refusing near a point"; }
+  planning::PickPlacePlan planPickPlace(const planning::PickPlaceRequest& r) const override {
+    requests.push_back(r);
+    planning::PickPlacePlan p;
+    p.status = planning::PlanningStatus::Success;
+    if ((r.grasp.position.head<2>() - xy_).norm() < radius_) {
+      p.status = planning::PlanningStatus::GoalInCollision;
+      p.failed_leg = "descend";
+      p.reason = "a finger would hit a neighbour";
+    }
+    return p;
+  }
+  mutable std::vector<planning::PickPlaceRequest> requests;
+
+ private:
+  Eigen::Vector2d xy_;
+  double radius_;
+};
+
 }  // namespace
 
 TEST(UprightPlace, StandsTheBottleHeadUpWhenTheHeadIsSeenRight) {
@@ -70,9 +93,60 @@ TEST(UprightPlace, StandsTheBottleHeadUpWhenTheHeadIsSeenRight) {
 TEST(UprightPlace, AHeadSeenTheWrongWayRoundStandsItOnItsHead) {
   auto env = episode(bottleScene(), "bottle", "bottle");
   upright_place::UprightPlaceExecutor ex(plugin::Params::defaults(upright_place::UprightPlaceExecutor::schema()));
-  const EpisodeResult r = runWith(ex, *env, twoPoint(0.45, 0.0, 0.05, 0.07, 270.0, 0.085), nullptr, "upright_flip");
+  // p2 on the body's far end: on the object, so the depth cannot tell it is not the head.
+  const EpisodeResult r = runWith(ex, *env, twoPoint(0.45, 0.0, 0.05, 0.07, 270.0, 0.05), nullptr, "upright_flip");
   EXPECT_FALSE(r.success);
   EXPECT_EQ(metric(r, "upside_down"), 1) << r.message;
+}
+
+TEST(UprightPlace, AHeadSeenOffTheObjectIsRefusedBeforeTheArmMoves) {
+  auto env = episode(bottleScene(), "bottle", "bottle");
+  AcceptingPlanner planner;
+  upright_place::UprightPlaceExecutor ex(plugin::Params::defaults(upright_place::UprightPlaceExecutor::schema()));
+  // p2 8.5 cm behind p1: 2.5 cm beyond the bottle's foot, on the bare table.
+  const EpisodeResult r = runWith(ex, *env, twoPoint(0.45, 0.0, 0.05, 0.07, 270.0, 0.085), &planner, "upright_off");
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(metric(r, "head_not_found"), 1) << r.message;
+  EXPECT_TRUE(planner.requests.empty());
+  EXPECT_DOUBLE_EQ(env->scene().objects[std::size_t(env->scene().find("bottle"))].pose.x, 0.45);
+}
+
+TEST(UprightPlace, AnAmbiguousAxisIsRefusedBeforeTheArmMoves) {
+  // A square block seen from above has no long axis: which way is "up" the depth cannot confirm.
+  world::Scene s;
+  s.add(block("cube", 0.06, 0.06, 0.05), {0.45, 0.0, 0.3, 0.0});
+  auto env = episode(std::move(s), "cube", "cube");
+  AcceptingPlanner planner;
+  upright_place::UprightPlaceExecutor ex(plugin::Params::defaults(upright_place::UprightPlaceExecutor::schema()));
+  const EpisodeResult r = runWith(ex, *env, twoPoint(0.45, 0.0, 0.05, 0.07, 90.0, 0.02), &planner, "upright_cube");
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(metric(r, "axis_ambiguous"), 1) << r.message;
+  EXPECT_TRUE(planner.requests.empty());
+  const auto& cube = env->scene().objects[std::size_t(env->scene().find("cube"))];
+  EXPECT_DOUBLE_EQ(cube.pose.x, 0.45);
+  EXPECT_DOUBLE_EQ(cube.pose.yaw_rad, 0.3);
+}
+
+TEST(UprightPlace, AGraspThePlannerRefusesIsReplacedByOneFurtherAlongTheBody) {
+  auto env = episode(bottleScene(), "bottle", "bottle");
+  NearRefusingPlanner planner({0.45, 0.0}, 0.005);  // e.g. a neighbour in a finger's way at p1
+  upright_place::UprightPlaceExecutor ex(plugin::Params::defaults(upright_place::UprightPlaceExecutor::schema()));
+  const EpisodeResult r = runWith(ex, *env, twoPoint(0.45, 0.0, 0.05, 0.07, 90.0, 0.085), &planner, "upright_around");
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_GE(metric(r, "grasp_candidate"), 1);
+  EXPECT_GE(planner.requests.size(), 2u);
+}
+
+TEST(UprightPlace, ADecodedAxisSevenDegreesOffIsStraightenedByTheDepth) {
+  auto env = episode(bottleScene(), "bottle", "bottle");
+  upright_place::UprightPlaceExecutor ex(plugin::Params::defaults(upright_place::UprightPlaceExecutor::schema()));
+  DecodedGrasp g = twoPoint(0.452, 0.004, 0.05, 0.07, 90.0, 0.085);
+  g.robot.yaw_rad += 7.0 * M_PI / 180.0;
+  const EpisodeResult r = runWith(ex, *env, g, nullptr, "upright_axis");
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_LT(metric(r, "tilt_deg"), 1.0);
+  EXPECT_LT(metric(r, "p1_error_mm"), 3.0);  // 2 mm along the axis stays: the depth cannot tell where p1 was meant
+  EXPECT_LT(metric(r, "axis_error_deg"), 1.0);
 }
 
 TEST(UprightPlace, AFailedPlanLeavesTheBottleWhereItLies) {
@@ -107,19 +181,52 @@ TEST(Insertion, InsertsThePegIntoTheHoleFoundInDepth) {
 TEST(Insertion, ATipSeenTheWrongWayRoundIsTilted) {
   auto env = episode(pegScene(), "peg", "block");
   insertion::InsertionExecutor ex(plugin::Params::defaults(insertion::InsertionExecutor::schema()));
-  const EpisodeResult r = runWith(ex, *env, twoPoint(0.39, 0.10, 0.02, 0.034, 270.0, 0.047), nullptr, "insert_flip");
+  // p2 on the knob's end: on the peg, so the depth cannot tell it is not the tip.
+  const EpisodeResult r = runWith(ex, *env, twoPoint(0.39, 0.10, 0.02, 0.034, 270.0, 0.027), nullptr, "insert_flip");
   EXPECT_FALSE(r.success);
   EXPECT_EQ(metric(r, "tilted"), 1) << r.message;
 }
 
-TEST(Insertion, AGraspRotatedByFiveDegreesMissesTheTwoMillimetreTolerance) {
+TEST(Insertion, AGraspRotatedByFiveDegreesIsTurnedBackAcrossTheAxisSeenInDepth) {
   auto env = episode(pegScene(), "peg", "block");
   insertion::InsertionExecutor ex(plugin::Params::defaults(insertion::InsertionExecutor::schema()));
   DecodedGrasp g = twoPoint(0.39, 0.10, 0.02, 0.034, 90.0, 0.047);
-  g.robot.yaw_rad += 5.0 * M_PI / 180.0;  // the tip then swings 4 mm sideways
+  g.robot.yaw_rad += 5.0 * M_PI / 180.0;  // as decoded, the tip would swing 4 mm sideways
   const EpisodeResult r = runWith(ex, *env, g, nullptr, "insert_rot");
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_LT(metric(r, "tilt_deg"), 1.0);
+  EXPECT_LT(metric(r, "in_hand_error_mm"), 1.0);
+}
+
+TEST(Insertion, WithoutRefinementOrSearchAGraspRotatedByFiveDegreesMissesTheHole) {
+  auto env = episode(pegScene(), "peg", "block");
+  auto params = plugin::Params::defaults(insertion::InsertionExecutor::schema());
+  params.set("refine_pose", false);
+  params.set("search_time_s", 0.0);
+  insertion::InsertionExecutor ex(params);
+  DecodedGrasp g = twoPoint(0.39, 0.10, 0.02, 0.034, 90.0, 0.047);
+  g.robot.yaw_rad += 5.0 * M_PI / 180.0;
+  const EpisodeResult r = runWith(ex, *env, g, nullptr, "insert_rot_raw");
   EXPECT_FALSE(r.success);
-  EXPECT_EQ(metric(r, "offset"), 1) << r.message;
+  EXPECT_EQ(metric(r, "off_hole"), 1) << r.message;  // the tip 4 mm aside (and the peg 5 degrees off vertical)
+}
+
+TEST(Insertion, ARunReportsItsSuccessRateWithAnIntervalAndDrawsTheErrorHistograms) {
+  auto env = episode(pegScene(), "peg", "block");
+  insertion::InsertionExecutor ex(plugin::Params::defaults(insertion::InsertionExecutor::schema()));
+  NullPolicy policy;
+  PresetDecoder decoder;
+  decoder.grasps = {twoPoint(0.39, 0.10, 0.02, 0.034, 90.0, 0.047)};
+  Report report(reportDir("insert_log"));
+  ExecutionContext ctx{*env, policy, decoder, nullptr, report, 3, 0};
+  ASSERT_TRUE(ex.run(ctx).success);
+  std::string success;
+  for (const auto& [k, v] : report.summary())
+    if (k == "insertion success") success = v;
+  EXPECT_EQ(success, "100.0 % [20.7, 100.0] (1 / 1)");
+  ASSERT_FALSE(report.figures().empty());
+  EXPECT_EQ(report.figures().back().filename(), "insertion_errors.png");
+  EXPECT_TRUE(std::filesystem::exists(report.figures().back()));
 }
 
 TEST(Insertion, APegWiderThanTheHoleJams) {

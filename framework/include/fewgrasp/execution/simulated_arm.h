@@ -48,29 +48,57 @@ struct UprightResult {
 /// Outcome of inserting the held peg into a hole.
 enum class InsertStatus {
   Inserted, ///< within the position and angle tolerances and the peg fits
-  Jammed,   ///< the peg is wider than the hole
-  Offset,   ///< the tip came down too far from the hole's centre
-  Tilted,   ///< the peg's axis is too far from vertical
+  Jammed,   ///< the tip found the hole but the peg does not go in: it is as wide as the hole or wider
+  Offset,   ///< off the hole: the tip came down, and the search ended, too far from the hole's centre
+  Tilted,   ///< the peg's axis is too far from vertical to enter
+  Dropped,  ///< the contact force pushed the peg out of the fingers
 };
-/// "inserted", "jammed", "offset", "tilted".
+/// "inserted", "jammed", "off_hole", "tilted", "dropped".
 std::string toString(InsertStatus status);
 
-/// How precise an insertion has to be (the 2 mm and 5 degrees by default).
+/// How precise an insertion has to be (the 2 mm and 5 degrees by default). The hole's
+/// chamfered mouth guides a tip that comes within `position_m` of its centre into the hole.
 struct InsertTolerance {
   double position_m = 0.002;
   double angle_deg = 5.0;
 };
 
+/// A compliant search on contact, as a force-controlled arm inserts. The peg is pushed down
+/// until the contact force reaches `contact_force_n`; a tip resting on the surface beside the
+/// hole then slides, pressed at that force, along an Archimedean spiral round the point where
+/// it came down (`spiral_pitch_m` further out each turn, at `speed_m_s`) until it drops into
+/// the hole's mouth, or until `max_time_s` or `max_radius_m` is reached. `max_time_s` = 0 is a
+/// single push without a search.
+struct InsertSearch {
+  double contact_force_n = 10.0;
+  double spiral_pitch_m = 0.0015;
+  double speed_m_s = 0.005;
+  double max_time_s = 15.0;
+  double max_radius_m = 0.006;
+  /// Throws UsageError naming the field that is negative or not finite (or a pitch, speed or
+  /// force that is not positive).
+  void validate() const;
+};
+
 /// Result of SimulatedArm::insert.
 struct InsertResult {
   InsertStatus status = InsertStatus::Offset;
-  double position_error_m = 0;  ///< tip to hole centre, in the table plane
+  double contact_error_m = 0;   ///< tip to hole centre in the table plane where it first came down
+  double position_error_m = 0;  ///< tip to hole centre at the end (in the hole: within its clearance)
   double tilt_deg = 0;          ///< peg axis to straight down
   double peg_radius_m = 0, hole_radius_m = 0;
+  double search_time_s = 0;     ///< time spent sliding on the surface
+  double search_path_m = 0;     ///< distance slid
+  double axial_hold_n = 0;      ///< axial force the pads' friction holds
   PlaceResult placed;
   std::string reason;
   bool ok() const { return status == InsertStatus::Inserted; }
 };
+
+/// `v` (robot frame, relative to the TCP) turned by `turn` * 90 degrees about the horizontal
+/// closing axis of yaw `closing_yaw_rad`: with turn = +1 the direction left of the closing
+/// direction goes up. The turn placeUpright and insert give the held object.
+Eigen::Vector3d turnAboutClosingAxis(const Eigen::Vector3d& v, double closing_yaw_rad, int turn);
 
 /// A gripper that acts on a scene. The gripper description is immutable; the held object is
 /// the per-episode state.
@@ -103,6 +131,13 @@ class SimulatedArm {
   /// is released lying where it came down.
   InsertResult insert(world::Scene& scene, std::size_t hole, const Eigen::Vector2d& tcp_xy, int turn,
                       const InsertTolerance& tolerance);
+  /// The same with a compliant search on contact (InsertSearch). Checked in this order:
+  /// `dropped` (the contact force and the peg's weight exceed what the pads' friction holds
+  /// along the axis, 2 * friction * grip force), `tilted`, then the search: a tip that never
+  /// comes within the position tolerance of the hole's centre is `off_hole`; one that does
+  /// but whose peg is as wide as the hole or wider is `jammed`; else `inserted`.
+  InsertResult insert(world::Scene& scene, std::size_t hole, const Eigen::Vector2d& tcp_xy, int turn,
+                      const InsertTolerance& tolerance, const InsertSearch& search);
 
   /// Where the tip (p2) of the held object would be, relative to the TCP, after the turn:
   /// robot-frame offset (x, y, z). What a calibrated robot would know only approximately.
