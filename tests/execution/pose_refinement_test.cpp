@@ -10,6 +10,8 @@
 #include "fewgrasp/execution/pose_refinement.h"
 #include "fewgrasp/execution/pose_run_log.h"
 #include "fewgrasp/execution/simulated_arm.h"
+#include "fewgrasp/core/random.h"
+#include "fewgrasp/world/families.h"
 #include "fewgrasp/world/renderer.h"
 #include "test_objects.h"
 
@@ -82,6 +84,26 @@ TEST(PoseRefinement, TheHeadStaysOnTheSideTheDecoderSawItOn) {
   const PoseRefinement r = refinePose(view, g);
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_NEAR(r.pose->axis.x(), -1.0, 1e-3);  // towards the foot, as decoded: the depth does not overrule it
+}
+
+TEST(PoseRefinement, AMugAsWideAsItIsLongTakesItsAxisFromTheSlopeOfItsBody) {
+  for (int k = 0; k < 4; ++k) {
+    Rng rng{std::uint64_t(k)};
+    const auto mug = std::make_shared<const world::ObjectModel>(world::family("mug").build("mug", rng));
+    world::Scene s;
+    const world::Pose2 at{0.45, 0.0, 0.3 + 0.7 * k, 0.0};
+    s.add(mug, at);
+    const RgbdImage view = look(s);
+    const auto& pt = mug->points.front();
+    const DecodedGrasp g = decodedAt(view, at.toRobot(pt.position, 0.05), at.toRobot(*pt.second_point, 0.05), 0.0);
+    const PoseRefinement r = refinePose(view, g);
+    ASSERT_TRUE(r.ok()) << r.reason;
+    if (r.pose->elongation < PoseRefinementOptions{}.min_elongation) {
+      EXPECT_TRUE(r.pose->axis_from_slope);
+    }
+    const PoseError e = poseError(r.pose->p1.head<2>(), r.pose->p2.head<2>(), r.pose->head_yaw_rad, s.objects[0]);
+    EXPECT_LT(e.axis_deg, 1.0) << k << ": " << describe(e);
+  }
 }
 
 TEST(PoseRefinement, ASquareOutlineHasAnAmbiguousAxis) {

@@ -5,7 +5,7 @@
 
 namespace fewgrasp::execution {
 
-std::vector<double> graspOffsetsAlongAxis(const RefinedPose& pose, int count, double step) {
+std::vector<double> graspOffsetsAlongAxis(const RefinedPose& pose, int count, double step, double end_margin) {
   std::vector<double> out{0.0};
   std::vector<double> widths = pose.section_width;
   if (widths.empty() || count <= 1) return out;
@@ -16,7 +16,7 @@ std::vector<double> graspOffsetsAlongAxis(const RefinedPose& pose, int count, do
   for (int k = 1; k <= reach && int(out.size()) < count; ++k)
     for (const double sign : {1.0, -1.0}) {
       const double along = sign * k * step, t = t1 + along;
-      if (std::abs(t) > pose.half_length_m - 0.5 * step) continue;
+      if (std::abs(t) > pose.half_length_m - end_margin) continue;
       const double w = pose.widthAt(t);
       if (w < 0.75 * typical || w > 1.25 * typical) continue;
       if (int(out.size()) < count) out.push_back(along);

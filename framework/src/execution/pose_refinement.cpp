@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
 
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/execution/grasp_command.h"
@@ -88,6 +89,52 @@ std::vector<Section> sections(const std::vector<Eigen::Vector2d>& pts, const Eig
   return out;
 }
 
+struct SlopeAxis {
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();
+  double anisotropy = 0;  // 1 - smallest / largest eigenvalue of the gradients' second moment
+};
+
+// The direction in which the surface does not slope: the eigenvector of the smallest
+// eigenvalue of sum(grad z grad z^T), each gradient that of a plane fitted to the points of a
+// 9 x 9 window wholly on the surface (a rendered or measured surface is terraced: differences
+// of neighbouring pixels would point along the pixel grid). Slopes over 2 (63 degrees: an edge,
+// a step) are left out; a surface that barely slopes anywhere (flat tops) has no such axis
+// (anisotropy 0).
+SlopeAxis slopeAxis(const RaisedSurface& s) {
+  SlopeAxis out;
+  constexpr int kHalf = 4;
+  const int W = s.roi.width, H = s.roi.height;
+  cv::Mat inside;  // 1 where the whole window is on the surface
+  cv::erode(s.mask, inside, cv::getStructuringElement(cv::MORPH_RECT, {2 * kHalf + 1, 2 * kHalf + 1}));
+  Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
+  int n = 0;
+  for (int y = kHalf; y < H - kHalf; y += 2)
+    for (int x = kHalf; x < W - kHalf; x += 2) {
+      if (!inside.at<uchar>(y, x)) continue;
+      // z = z0 + g . (p - p_centre), least squares over the window.
+      const Eigen::Vector3d c = s.points[std::size_t(y * W + x)];
+      Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d b = Eigen::Vector3d::Zero();
+      for (int dy = -kHalf; dy <= kHalf; ++dy)
+        for (int dx = -kHalf; dx <= kHalf; ++dx) {
+          const Eigen::Vector3d q = s.points[std::size_t((y + dy) * W + x + dx)] - c;
+          const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+          A += row * row.transpose();
+          b += row * q.z();
+        }
+      const Eigen::Vector3d plane = A.ldlt().solve(b);
+      const Eigen::Vector2d g = plane.head<2>();
+      if (!g.allFinite() || g.norm() > 2.0) continue;
+      J += g * g.transpose();
+      ++n;
+    }
+  if (n < 20 || J.trace() / n < 0.01) return out;  // mean slope under 0.1: nothing to go by
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(J);
+  out.anisotropy = 1.0 - eig.eigenvalues()(0) / std::max(eig.eigenvalues()(1), 1e-12);
+  out.axis = eig.eigenvectors().col(0).normalized();
+  return out;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -156,6 +203,15 @@ PoseRefinement refinePose(const RgbdImage& view, const DecodedGrasp& g, const Po
   RefinedPose pose;
   pose.pixels = pts.size();
   pose.elongation = std::sqrt(std::max(eig.eigenvalues()(1), 0.0) / std::max(eig.eigenvalues()(0), 1e-12));
+  // A short object's outline may be nearly square (a mug with its handle); lying on its side,
+  // its round body still slopes only across the axis. The direction without slope, from the
+  // surface gradients (steps and edges left out), gives the axis then.
+  const SlopeAxis slope = slopeAxis(*surface);
+  pose.slope_anisotropy = slope.anisotropy;
+  const bool by_outline = pose.elongation >= o.min_elongation;
+  const bool by_slope = !by_outline && slope.anisotropy >= o.min_slope_anisotropy;
+  if (by_slope) e1 = slope.axis;
+  pose.axis_from_slope = by_slope;
 
   // Straighten to the midline of the cross-sections: a line through their middles, fitted
   // without the sections much wider than usual (a handle beside the body).
@@ -181,8 +237,10 @@ PoseRefinement refinePose(const RgbdImage& view, const DecodedGrasp& g, const Po
     }
     if (n < 3) break;
     const double den = n * stt - st * st;
-    const double b = den > 1e-12 ? (n * sts - st * ss) / den : 0.0;
-    const double a = (ss - b * st) / n;
+    // An axis from the slope is kept (the sections of a short mug are few and its handle's
+    // edge uneven); only the midline's offset is fitted then.
+    const double b = by_slope || !(den > 1e-12) ? 0.0 : (n * sts - st * ss) / den;
+    const double a = by_slope ? ss / n : (ss - b * st) / n;
     c += a * perp(e1);
     e1 = (e1 + b * perp(e1)).normalized();
   }
@@ -224,10 +282,11 @@ PoseRefinement refinePose(const RgbdImage& view, const DecodedGrasp& g, const Po
   for (const auto& p : pts) off_object = std::min(off_object, (p - dec.p2).norm());
   out.pose = pose;
 
-  if (pose.elongation < o.min_elongation) {
+  if (!by_outline && !by_slope) {
     out.refusal = PoseRefusal::AxisAmbiguous;
-    out.reason = fmt::format("the outline in depth has no clear long axis (extents {:.2f} : 1, at least {:.2f} needed)",
-                             pose.elongation, o.min_elongation);
+    out.reason = fmt::format("the outline in depth has no clear long axis (extents {:.2f} : 1, at least {:.2f} needed) "
+                             "and its surface slopes every way (anisotropy {:.2f}, at least {:.2f} needed)",
+                             pose.elongation, o.min_elongation, slope.anisotropy, o.min_slope_anisotropy);
   } else if (pose.axis_change_deg > o.max_axis_disagreement_deg) {
     out.refusal = PoseRefusal::AxisDisagrees;
     out.reason = fmt::format("p1 -> p2 is {:.0f} degrees from the outline's axis in depth (at most {:.0f})",

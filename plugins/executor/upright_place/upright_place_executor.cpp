@@ -33,9 +33,9 @@ plugin::ParamSchema UprightPlaceExecutor::schema() {
       .range(1.0, 20.0);
   s.number("max_axis_disagreement_deg", 30.0, "largest angle between the decoded p1 -> p2 and the axis in depth")
       .range(0.0, 180.0);
-  s.integer("grasp_candidates", 5, "grasps along the refined body tried in turn when the planner refuses one")
+  s.integer("grasp_candidates", 13, "grasps along the refined body tried in turn when the planner refuses one")
       .range(1, 20);
-  s.number("candidate_step_m", 0.01, "spacing of those grasps along the axis").range(0.001, 0.05);
+  s.number("candidate_step_m", 0.006, "spacing of those grasps along the axis").range(0.001, 0.05);
   s.integer("max_attempts", 3, "stands tried per episode: an object that fell over is grasped again").range(1, 10);
   s.integer("frames", 2, "PNG frames written per attempt: the grasp (with p2 marked), the result (0 = none)")
       .range(0, 10);

@@ -11,7 +11,9 @@ namespace fewgrasp::execution {
 /// Up to `count` along-axis offsets (m) from the refined p1: 0 first, then +step, -step,
 /// +2 step, ... keeping those whose cross-section is as wide as the object's typical one
 /// (within 25 % of the median section: the body, not a neck, knob or handle) and that stay
-/// half a step inside the outline's ends.
-std::vector<double> graspOffsetsAlongAxis(const RefinedPose& pose, int count, double step_m);
+/// `end_margin_m` inside the outline's ends (a grasp beside a mug's handle may have to be
+/// near its rim).
+std::vector<double> graspOffsetsAlongAxis(const RefinedPose& pose, int count, double step_m,
+                                          double end_margin_m = 0.005);
 
 }  // namespace fewgrasp::execution

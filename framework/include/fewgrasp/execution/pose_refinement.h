@@ -7,7 +7,8 @@
 /// direction p1 -> p2, a few degrees off. A peg whose axis is 3 degrees off the grasp's
 /// normal comes down with its tip 2-3 mm to the side once it is turned tip down. The depth
 /// image shows the object's outline to about a millimetre: the raised surface connected to
-/// p1 is cut out, its principal axis taken, then straightened to the midline of its
+/// p1 is cut out, its principal axis taken (or, for an outline nearly as wide as long, the
+/// direction in which its round surface does not slope), then straightened to the midline of its
 /// cross-sections (a mug's handle or a bottle's narrow neck does not pull it aside), and p1
 /// and p2 are moved onto that midline. The decoder still says which end is the head (p2's
 /// side); the depth only says where the axis is and whether the decoded points agree with
@@ -37,6 +38,11 @@ struct PoseRefinementOptions {
   /// The outline's principal extents must differ by at least this ratio (long / short), or
   /// the axis is ambiguous (a round or square object, two objects touching crosswise).
   double min_elongation = 1.5;
+  /// ... unless its surface slopes clearly one way only (a round body lying on its side, seen
+  /// end to end about as long as wide, like a short mug with its handle): the surface
+  /// gradients' anisotropy (1 - smallest / largest eigenvalue of their second moment) must be
+  /// at least this, and the axis is then the direction without slope.
+  double min_slope_anisotropy = 0.8;
   /// The decoded p1 -> p2 direction may differ from the depth's axis by at most this much.
   double max_axis_disagreement_deg = 30.0;
   /// p2 must lie on the object (within this of its outline) ...
@@ -68,6 +74,8 @@ struct RefinedPose {
   double object_angle_deg = 0;  ///< image angle of p1 -> p2 in [0, 360), the decoder's convention
   double half_length_m = 0;     ///< half the outline's extent along the axis
   double elongation = 0;        ///< long / short principal extent of the outline
+  double slope_anisotropy = 0;  ///< how clearly the surface slopes one way only (0: flat or round)
+  bool axis_from_slope = false; ///< the outline was too square: the axis came from the surface's slope
   double axis_change_deg = 0;   ///< angle between the decoded p1 -> p2 and `axis`
   std::size_t pixels = 0;       ///< outline pixels used
   /// Along-axis positions (m from `centre`, towards p2) and widths of the cross-sections.
