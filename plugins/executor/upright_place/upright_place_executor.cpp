@@ -36,6 +36,10 @@ plugin::ParamSchema UprightPlaceExecutor::schema() {
   s.integer("grasp_candidates", 13, "grasps along the refined body tried in turn when the planner refuses one")
       .range(1, 20);
   s.number("candidate_step_m", 0.006, "spacing of those grasps along the axis").range(0.001, 0.05);
+  s.number("raise_tips_m", 0.008,
+           "when every grasp along the body is refused, try them again with the finger tips this much higher "
+           "(at most to 3/4 of the surface's height; 0 = never)")
+      .range(0.0, 0.05);
   s.integer("max_attempts", 3, "stands tried per episode: an object that fell over is grasped again").range(1, 10);
   s.integer("frames", 2, "PNG frames written per attempt: the grasp (with p2 marked), the result (0 = none)")
       .range(0, 10);
@@ -48,7 +52,7 @@ UprightPlaceExecutor::UprightPlaceExecutor(const plugin::Params& p)
       max_attempts_(p.get<int>("max_attempts")), grasp_candidates_(p.get<int>("grasp_candidates")),
       adapt_(p.get<bool>("adapt")), refine_pose_(p.get<bool>("refine_pose")),
       threshold_(p.get<double>("threshold")), tolerance_deg_(p.get<double>("tolerance_deg")),
-      candidate_step_m_(p.get<double>("candidate_step_m")) {
+      candidate_step_m_(p.get<double>("candidate_step_m")), raise_tips_m_(p.get<double>("raise_tips_m")) {
   const auto xy = p.get<std::vector<double>>("place_xy");
   if (xy.size() != 2)
     throw InputError(fmt::format("upright_place: place_xy has {} values; expected 2 (x, y in metres)", xy.size()));
@@ -130,32 +134,51 @@ EpisodeResult UprightPlaceExecutor::attempts(ExecutionContext& ctx) {
     std::optional<InstanceGrasp> cmd;
     DecodedGrasp chosen;
     std::string refused;
-    int turn = 1;
-    for (std::size_t k = 0; k < tries.size() && !cmd; ++k) {
-      const auto c = graspCommand(tries[k], per.view, gripper_, command_);
-      if (!c) continue;
-      if (const auto plan = planPick(ctx.planner, *c, per.view, Eigen::Vector3d(spot->x(), spot->y(), 0.20), ctx.seed);
-          plan && !plan->ok()) {
-        refused = fmt::format("plan failed ({}{}): {}", planning::toString(plan->status),
-                              plan->failed_leg.empty() ? "" : ", leg " + plan->failed_leg, plan->reason);
-        continue;
+    int turn = 1, planned = 0;
+    // First every grasp along the body with the tips half-way down, then again with the tips
+    // raised: an obstacle under a finger that is lower than the body (a mug's handle, a low
+    // neighbour) is then cleared.
+    const std::vector<double> raises = pose && raise_tips_m_ > 0 ? std::vector<double>{0.0, raise_tips_m_}
+                                                                 : std::vector<double>{0.0};
+    for (std::size_t pass = 0; pass < raises.size() && !cmd; ++pass)
+      for (std::size_t k = 0; k < tries.size() && !cmd; ++k) {
+        auto c = graspCommand(tries[k], per.view, gripper_, command_);
+        if (!c) continue;
+        if (raises[pass] > 0) {
+          const auto top = surfaceHeight(per.view, tries[k].pixel.x, tries[k].pixel.y, command_.depth_search_px);
+          const double z = top ? std::min(c->position.z() + raises[pass], 0.75 * *top) : c->position.z();
+          if (z <= c->position.z() + 1e-4) continue;
+          c->position.z() = z;
+          if (command_.widen_to_clear)
+            if (const auto w = clearOpening(per.view, *c, gripper_, command_.finger_clearance_m, command_.finger_margin_m))
+              c->width_m = std::max(c->width_m, *w);
+        }
+        ++planned;
+        if (const auto plan = planPick(ctx.planner, *c, per.view, Eigen::Vector3d(spot->x(), spot->y(), 0.20), ctx.seed);
+            plan && !plan->ok()) {
+          refused = fmt::format("plan failed ({}{}): {}", planning::toString(plan->status),
+                                plan->failed_leg.empty() ? "" : ", leg " + plan->failed_leg, plan->reason);
+          continue;
+        }
+        // The head direction the robot believes; the turn that brings it up.
+        Eigen::Vector2d head = pose ? pose->axis : Eigen::Vector2d::Zero();
+        if (!pose) {
+          const float d = per.view.depthAt(g->pixel.x, g->pixel.y);
+          const double yaw = per.view.camera.imageAngleToRobotYaw(*g->object_angle_deg, g->pixel.x, g->pixel.y, d);
+          head = {std::cos(yaw), std::sin(yaw)};
+        }
+        const Eigen::Vector2d left(-std::sin(c->yaw_rad), std::cos(c->yaw_rad));  // z x closing
+        turn = head.dot(left) > 0 ? +1 : -1;
+        cmd = c;
+        chosen = tries[k];
+        if (attempt == 0) {
+          r.metrics.emplace_back("grasp_candidate", double(k));
+          r.metrics.emplace_back("tips_raised_mm", raises[pass] * 1000);
+        }
       }
-      // The head direction the robot believes; the turn that brings it up.
-      Eigen::Vector2d head = pose ? pose->axis : Eigen::Vector2d::Zero();
-      if (!pose) {
-        const float d = per.view.depthAt(g->pixel.x, g->pixel.y);
-        const double yaw = per.view.camera.imageAngleToRobotYaw(*g->object_angle_deg, g->pixel.x, g->pixel.y, d);
-        head = {std::cos(yaw), std::sin(yaw)};
-      }
-      const Eigen::Vector2d left(-std::sin(c->yaw_rad), std::cos(c->yaw_rad));  // z x closing
-      turn = head.dot(left) > 0 ? +1 : -1;
-      cmd = c;
-      chosen = tries[k];
-      if (attempt == 0) r.metrics.emplace_back("grasp_candidate", double(k));
-    }
     if (!cmd) {
       if (refused.empty()) return fail("no_depth", "no depth reading at the grasp point");
-      return fail("plan_failed", fmt::format("{} grasp(s) along the object refused; the last: {}", tries.size(), refused));
+      return fail("plan_failed", fmt::format("{} grasp(s) along the object refused; the last: {}", planned, refused));
     }
 
     SimulatedArm arm(gripper_);

@@ -23,7 +23,7 @@ class UprightPlaceExecutor : public Executor {
   EpisodeResult attempts(ExecutionContext& context);
   int shots_, branch_, frames_, max_attempts_, grasp_candidates_;
   bool adapt_, refine_pose_;
-  double threshold_, tolerance_deg_, candidate_step_m_;
+  double threshold_, tolerance_deg_, candidate_step_m_, raise_tips_m_;
   Eigen::Vector2d place_xy_;
   execution::PoseRefinementOptions pose_options_;
   execution::GripperModel gripper_;
