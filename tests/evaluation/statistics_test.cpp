@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fewgrasp/core/error.h"
 
 namespace fewgrasp::evaluation {
