@@ -15,15 +15,19 @@ void drawPanel(cv::Mat& img, const cv::Rect& at, const HistogramPanel& p) {
   const cv::Scalar ink(30, 30, 30), grey(200, 200, 200);
   cv::rectangle(img, at, grey, 1);
   const cv::Rect plot(at.x + 50, at.y + 30, at.width - 70, at.height - 80);
-  double top = p.tolerance.value_or(0);
+  // The range covers 95 % of the values (and the tolerance): a few gross errors (a head read
+  // at the wrong end, 180 degrees) would otherwise squeeze the rest into the first bin.
   std::size_t n = 0;
+  std::vector<double> all;
   for (const auto& s : p.series) {
     n = std::max(n, s.values.size());
     for (const double v : s.values)
-      if (std::isfinite(v)) top = std::max(top, v);
+      if (std::isfinite(v)) all.push_back(v);
   }
-  if (!(top > 0)) top = 1;
-  top *= 1.05;
+  std::sort(all.begin(), all.end());
+  double top = p.tolerance.value_or(0);
+  if (!all.empty()) top = std::max(top, 1.2 * all[std::min(all.size() - 1, std::size_t(0.95 * double(all.size())))]);
+  if (!(top > 0)) top = all.empty() || !(all.back() > 0) ? 1 : all.back();
   const double bin = top / kBins;
   std::vector<std::vector<int>> counts(p.series.size(), std::vector<int>(kBins, 0));
   int most = 1;
@@ -33,8 +37,11 @@ void drawPanel(cv::Mat& img, const cv::Rect& at, const HistogramPanel& p) {
       const int b = std::clamp(int(v / bin), 0, kBins - 1);
       most = std::max(most, ++counts[k][std::size_t(b)]);
     }
-  cv::putText(img, fmt::format("{} ({}), {} episodes", p.title, p.unit, n), {at.x + 8, at.y + 20},
-              cv::FONT_HERSHEY_SIMPLEX, 0.5, ink, 1, cv::LINE_AA);
+  const std::size_t beyond = std::size_t(std::count_if(all.begin(), all.end(), [&](double v) { return v >= top; }));
+  cv::putText(img, fmt::format("{} ({}), {} episodes{}", p.title, p.unit, n,
+                               beyond ? fmt::format("; {} at or over {:.1f} in the last bin", beyond, top) : std::string()),
+              {at.x + 8, at.y + 20},
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, ink, 1, cv::LINE_AA);
   const double bw = double(plot.width) / kBins;
   const double sub = bw / double(std::max<std::size_t>(1, p.series.size()));
   for (std::size_t k = 0; k < p.series.size(); ++k) {

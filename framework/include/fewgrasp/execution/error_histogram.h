@@ -25,8 +25,9 @@ struct HistogramPanel {
   std::optional<double> tolerance;
 };
 
-/// The panels side by side in rows of two, 20 bins each over [0, the largest value or the
-/// tolerance]; values above that go into the last bin. RGB, 8 bits.
+/// The panels side by side in rows of two, 20 bins each over [0, 1.2 times the 95th
+/// percentile of the panel's values, or the tolerance if larger]; values above that go into
+/// the last bin, and the panel's title says how many. RGB, 8 bits.
 cv::Mat drawHistograms(const std::string& title, const std::vector<HistogramPanel>& panels);
 
 }  // namespace fewgrasp::execution
