@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fewgrasp/pipeline/yaml_config.h"
@@ -147,8 +148,10 @@ TEST(YamlConfig, UnknownTagIsRefusedAndCoreTagsAccepted) {
   EXPECT_EQ(parseProblems("name: !!str 123\nn: !!int 4\nq: \"quoted\"\n"), "");
 }
 
-TEST(YamlConfig, AliasesAreNotExpandedByTheStrictnessCheck) {
-  // Nine levels of nine aliases: 9^9 nodes if expanded, a few hundred events if not.
+TEST(YamlConfig, AnAliasBombIsRefusedOnceByTheExpansionBoundNotByTheStrictnessCheck) {
+  // Nine levels of nine aliases: 9^9 nodes if expanded, a few hundred events if not. The
+  // strictness check reads events, so it finds nothing; the bound on the expanded size
+  // (issue 25) refuses the document, with one problem.
   std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
   for (int i = 1; i < 9; ++i) {
     const std::string prev = "*a" + std::to_string(i - 1);
@@ -156,5 +159,7 @@ TEST(YamlConfig, AliasesAreNotExpandedByTheStrictnessCheck) {
     for (int k = 1; k < 9; ++k) text += ", " + prev;
     text += "]\n";
   }
-  EXPECT_EQ(parseProblems(text), "");
+  const std::string problems = parseProblems(text);
+  EXPECT_THAT(problems, HasSubstr("expands to more than 1000000 nodes"));
+  EXPECT_EQ(std::count(problems.begin(), problems.end(), '\n'), 1) << problems;
 }
