@@ -21,6 +21,22 @@ const cv::Vec3b kDecoded{230, 140, 40}, kRefined{40, 120, 210}, kOther{60, 160, 
 
 }  // namespace
 
+std::string PoseRunLog::addPoseOf(const DecodedPose& decoded, const std::optional<RefinedPose>& refined,
+                                  const world::PlacedObject& object, std::vector<std::pair<std::string, double>>& metrics) {
+  const PoseError de = poseError(decoded.p1, decoded.p2, decoded.head_yaw_rad, object);
+  std::optional<PoseError> re;
+  if (refined) re = poseError(refined->p1.head<2>(), refined->p2.head<2>(), refined->head_yaw_rad, object);
+  addPose(de, re);
+  metrics.insert(metrics.end(), {{"decoded_p1_error_mm", de.p1_mm}, {"decoded_p2_error_mm", de.p2_mm},
+                                 {"decoded_axis_error_deg", de.axis_deg}});
+  std::string line = "pose decoded " + describe(de);
+  if (re) {
+    metrics.insert(metrics.end(), {{"p1_error_mm", re->p1_mm}, {"p2_error_mm", re->p2_mm}, {"axis_error_deg", re->axis_deg}});
+    line += ", refined " + describe(*re);
+  }
+  return line;
+}
+
 std::string describe(const PoseError& e) {
   return fmt::format("p1 {:.1f} mm, p2 {:.1f} mm, axis {:.1f} deg", e.p1_mm, e.p2_mm, e.axis_deg);
 }

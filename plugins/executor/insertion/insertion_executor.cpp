@@ -103,19 +103,7 @@ EpisodeResult InsertionExecutor::attempt(ExecutionContext& ctx) {
     if (refined.pose) pose = refined.pose;
   }
   if (truth >= 0 && hasSecondPoint(*w.scene().objects[std::size_t(truth)].model)) {
-    const auto& obj = w.scene().objects[std::size_t(truth)];
-    const PoseError de = poseError(dec.p1, dec.p2, dec.head_yaw_rad, obj);
-    std::optional<PoseError> re;
-    if (pose) re = poseError(pose->p1.head<2>(), pose->p2.head<2>(), pose->head_yaw_rad, obj);
-    log_.addPose(de, re);
-    r.metrics.insert(r.metrics.end(), {{"decoded_p1_error_mm", de.p1_mm}, {"decoded_p2_error_mm", de.p2_mm},
-                                       {"decoded_axis_error_deg", de.axis_deg}});
-    pose_line = "pose decoded " + describe(de);
-    if (re) {
-      r.metrics.insert(r.metrics.end(), {{"p1_error_mm", re->p1_mm}, {"p2_error_mm", re->p2_mm},
-                                         {"axis_error_deg", re->axis_deg}});
-      pose_line += ", refined " + describe(*re);
-    }
+    pose_line = log_.addPoseOf(dec, pose, w.scene().objects[std::size_t(truth)], r.metrics);
   }
   if (refine_pose_ && !refined.ok()) return fail(toString(refined.refusal), "refused before moving: " + refined.reason);
 

@@ -24,6 +24,11 @@ class PoseRunLog {
   /// optional tolerance line; panels appear in the order first added.
   void addValue(const std::string& panel, const std::string& unit, double value,
                 std::optional<double> tolerance = std::nullopt);
+  /// Judges one episode's decoded pose and, when there is one, its refined pose against the
+  /// truth of `object`; adds both to the log and their errors to `metrics` (decoded_*_error_*
+  /// and *_error_*), and returns the report line's part "pose decoded ..., refined ...".
+  std::string addPoseOf(const DecodedPose& decoded, const std::optional<RefinedPose>& refined,
+                        const world::PlacedObject& object, std::vector<std::pair<std::string, double>>& metrics);
   /// One episode's outcome.
   void addOutcome(bool success) { ++episodes_; successes_ += success ? 1 : 0; }
   /// Rewrites the histogram figure (added to the report the first time) and sets the
