@@ -200,7 +200,14 @@ plugin::ParamSchema IgmlPolicy::trainingSchema() const {
   s.number("meta_alpha", 9.0, "meta loss weight of label 1 (α)").atLeast(0);
   s.number("meta_nu", 9.0, "meta loss weight of label -1 (ν)").atLeast(0);
   s.number("grad_clip", 10.0, "clip the meta-gradient's L2 norm to this (0 = off)").atLeast(0);
-  s.integer("validation_tasks", 6, "last train tasks held out of meta-training, validated on their held-out examples").range(0, 50);
+  s.integer("validation_tasks", 6,
+            "without validation_split: the last train tasks, held out of meta-training and validated on their "
+            "held-out examples; with it: how many of that split's tasks are validated on (0 = all)").range(0, 50);
+  s.text("validation_split", std::string(""),
+           "a split of the dataset to validate on instead of held-out train tasks, e.g. val_unseen (families that "
+           "no training task uses); then every train task is trained on");
+  s.flag("save_validated", false,
+         "also write the weights judged by each validation to validated/step_N.pt, to choose a step afterwards");
   s.integer("validation_shots", 5, "support shots used by validation").range(1, 20);
   s.integer("validate_every", 250, "steps between validations (0 = only at the end)").atLeast(0);
   learning::WeightAverageOptions::declare(s);
@@ -241,12 +248,28 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   if (!ds.hasSplit("train")) throw InputError(p.path("dataset").string() + ": dataset has no train split");
   const auto& all_tasks = ds.tasks("train");
   const int n_val = p.get<int>("validation_tasks");
-  if (int(all_tasks.size()) <= n_val)
-    throw InputError("validation_tasks = " + std::to_string(n_val) + ": the train split has only " +
-                     std::to_string(all_tasks.size()) + " tasks");
+  const std::string validation_split = p.get<std::string>("validation_split");
   std::vector<const dataset::Task*> train_tasks, val_tasks;
-  for (std::size_t i = 0; i < all_tasks.size(); ++i)
-    (int(i) < int(all_tasks.size()) - n_val ? train_tasks : val_tasks).push_back(&all_tasks[i]);
+  if (validation_split.empty()) {
+    if (int(all_tasks.size()) <= n_val)
+      throw InputError("validation_tasks = " + std::to_string(n_val) + ": the train split has only " +
+                       std::to_string(all_tasks.size()) + " tasks");
+    for (std::size_t i = 0; i < all_tasks.size(); ++i)
+      (int(i) < int(all_tasks.size()) - n_val ? train_tasks : val_tasks).push_back(&all_tasks[i]);
+  } else {
+    // Validating on another split (unseen families) is what model choice should rest on; holding
+    // train tasks out as well would only take tasks from meta-training.
+    if (validation_split == "train")
+      throw InputError(request.config_file.string() + ": training.validation_split = train: validate on another split "
+                       "(or leave it empty to hold out the last validation_tasks train tasks)");
+    if (!ds.hasSplit(validation_split))
+      throw InputError(request.config_file.string() + ": training.validation_split = " + validation_split + ": " +
+                       p.path("dataset").string() + " has no such split");
+    for (const auto& t : all_tasks) train_tasks.push_back(&t);
+    const auto& split_tasks = ds.tasks(validation_split);
+    const std::size_t n = n_val == 0 ? split_tasks.size() : std::min<std::size_t>(std::size_t(n_val), split_tasks.size());
+    for (std::size_t i = 0; i < n; ++i) val_tasks.push_back(&split_tasks[i]);
+  }
   const int k_shot = p.get<int>("support_shots"), n_query = p.get<int>("query_per_task");
   for (const dataset::Task* t : train_tasks)
     if (int(t->training.size()) < k_shot + n_query)
@@ -305,7 +328,8 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   // (older last.pt files lack the "setting." entries; the others they have).
   std::map<std::string, std::string> resume_keys =
       learning::settingsMetadata(p, request.seed, {"dataset", "init_checkpoint", "progress_seconds", "prefetch",
-                                                   "log_every", "validate_every", "checkpoint_every"});
+                                                   "log_every", "validate_every", "checkpoint_every",
+                                                   "validation_split", "save_validated"});
   meta.insert(resume_keys.begin(), resume_keys.end());
   for (const char* k : {"variant", "adapt", "inner_steps", "inner_lr", "adaptive_loss", "second_order", "seed", "dataset_hash"})
     resume_keys[k] = meta[k];
@@ -554,6 +578,11 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
       const bool judge_mean = step == total_steps && average.count() > 0;
       if (judge_mean) useWeights(average.mean());
       last_val = validate();
+      if (writer && p.get<bool>("save_validated")) {
+        std::filesystem::create_directories(out / "validated");
+        saveCheckpoint(out / "validated" / ("step_" + std::to_string(step) + ".pt"), false,
+                       judge_mean ? average.mean() : params);
+      }
       if (judge_mean) syncFromParams();
       curve.add(double(step), {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(), last_val});
       spdlog::info("step {}: validation success {:.1f}% on {} held-out tasks", step, 100.0 * last_val, val_tasks.size());

@@ -216,5 +216,42 @@ TEST(IgmlTraining, CheckpointOfOneVariantIsRefusedByTheOther) {
   }
 }
 
+// Model choice for unseen families rests on a split of its own (val_unseen): every train task is
+// trained on, the validation judges that split's tasks, and each validation's weights are kept.
+TEST(IgmlTraining, ValidationOnAnotherSplitJudgesItsTasksAndKeepsEachValidatedModel) {
+  IgmlPolicy policy(smallPolicy(), Variant::P);
+  TrainingRequest r = request(policy, tinyDataset() / "val_split", -1);
+  r.params.set("validation_split", std::string("val_unseen"));
+  r.params.set("validation_tasks", std::int64_t(0));  // all of them: tiny has one
+  r.params.set("validate_every", std::int64_t(2));
+  r.params.set("save_validated", true);
+  const TrainingSummary s = policy.train(r);
+  EXPECT_EQ(s.steps, 4u);
+  EXPECT_THAT(s.message, HasSubstr("on 1 held-out tasks"));
+  for (const char* step : {"step_2.pt", "step_4.pt"}) {
+    const fs::path f = r.output_dir / "validated" / step;
+    ASSERT_TRUE(fs::exists(f)) << f;
+    EXPECT_FALSE(learning::loadCheckpoint(f).has("adam.m.0")) << "a validated model holds weights only";
+  }
+  // The last validated model is what final.pt holds (no averaging in this run).
+  const auto last = weightsOf(r.output_dir / "validated" / "step_4.pt"), fin = weightsOf(r.output_dir / "final.pt");
+  ASSERT_EQ(last.size(), fin.size());
+  for (std::size_t i = 0; i < last.size(); ++i) EXPECT_TRUE(torch::equal(last[i], fin[i])) << i;
+}
+
+TEST(IgmlTraining, AValidationSplitTheDatasetLacksOrTheTrainSplitIsRefusedNamingIt) {
+  IgmlPolicy policy(smallPolicy(), Variant::P);
+  for (const std::string split : {"val_unsen", "train"}) {
+    TrainingRequest r = request(policy, tinyDataset() / ("bad_val_" + split), -1);
+    r.params.set("validation_split", split);
+    try {
+      policy.train(r);
+      FAIL() << "expected InputError for " << split;
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("training.validation_split = " + split));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fewgrasp::igml
