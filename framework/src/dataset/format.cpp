@@ -51,7 +51,7 @@ void writeGrasp(std::ostringstream& o, const GraspLabel& g) {
   o << "}\n";
 }
 
-const std::vector<std::string> kLabelKeys = {"format_version", "id", "clutter", "noise", "objects"};
+const std::vector<std::string> kLabelKeys = {"format_version", "id", "clutter", "noise", "robot_from_camera", "objects"};
 const std::vector<std::string> kObjectKeys = {"id", "family", "instance", "branch", "visible_fraction", "grasps",
                                               "target_grasps"};
 const char* const kGoodGraspsHeader = "object,part,x,y,angle,width";
@@ -92,7 +92,12 @@ void versionCheck(YamlConfig& cfg, const YAML::Node& root) {
 std::string labelYaml(const ExampleData& e) {
   std::ostringstream o;
   o << "format_version: " << kFormatVersion << "\nid: " << e.id << "\nclutter: " << toString(e.clutter)
-    << "\nnoise: " << (e.noise ? "true" : "false") << "\nobjects:\n";
+    << "\nnoise: " << (e.noise ? "true" : "false") << "\n";
+  if (e.robot_from_camera) {
+    o << "robot_from_camera:\n";
+    writePoseRows(o, *e.robot_from_camera, "  ");
+  }
+  o << "objects:\n";
   for (const auto& ob : e.objects) {
     o << "  - id: " << ob.object_id << "\n    family: " << ob.family << "\n    instance: " << ob.instance
       << "\n    branch: " << ob.branch << "\n    visible_fraction: " << num(ob.visible_fraction, 3) << "\n";
@@ -191,6 +196,15 @@ bool readLabel(YamlConfig& cfg, ExampleData& out) {
       cfg.problem(root["clutter"], "clutter", "value '" + *c + "' is not a clutter level; expected N, C or D");
   }
   out.noise = readBool(cfg, root, "noise", "").value_or(false);
+  out.robot_from_camera.reset();
+  if (root["robot_from_camera"]) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    if (readPoseRows(cfg, root, "robot_from_camera", "", T)) {
+      out.robot_from_camera = T;
+      // Load keeps the dataset's intrinsics and takes the example's pose.
+      if (out.image.camera.intrinsics().width > 0) out.image.camera = CameraModel(out.image.camera.intrinsics(), T);
+    }
+  }
   out.objects.clear();
   if (isList(cfg, root, "objects", "")) {
     int i = 0;
@@ -316,13 +330,11 @@ bool readTask(YamlConfig& cfg, const fs::path& folder, const std::string& split,
 std::string datasetYaml(const DatasetInfo& info, const std::vector<SplitCount>& splits) {
   std::ostringstream o;
   const auto& k = info.camera.intrinsics();
-  const auto& T = info.camera.robotFromCamera().matrix();
   o << "format_version: " << kFormatVersion << "\nname: " << info.name << "\ngenerator: " << info.generator
     << "\nseed: " << info.seed << "\ndepth_unit_m: 0.001\ncamera:\n  width: " << k.width << "\n  height: " << k.height
     << "\n  fx: " << num(k.fx, 4) << "\n  fy: " << num(k.fy, 4) << "\n  cx: " << num(k.cx, 4) << "\n  cy: " << num(k.cy, 4)
     << "\n  robot_from_camera:\n";
-  for (int r = 0; r < 3; ++r)
-    o << "    - [" << num(T(r, 0), 6) << ", " << num(T(r, 1), 6) << ", " << num(T(r, 2), 6) << ", " << num(T(r, 3), 6) << "]\n";
+  writePoseRows(o, info.camera.robotFromCamera(), "    ");
   o << "splits:\n";
   for (const auto& s : splits) o << "  " << s.name << ": {tasks: " << s.tasks << ", examples: " << s.examples << "}\n";
   return o.str();
@@ -353,16 +365,7 @@ bool readDatasetInfo(YamlConfig& cfg, DatasetInfo& out, std::vector<SplitCount>&
     k.cx = readDouble(cfg, cam, "cx", "camera").value_or(0);
     k.cy = readDouble(cfg, cam, "cy", "camera").value_or(0);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    if (isList(cfg, cam, "robot_from_camera", "camera")) {
-      const YAML::Node rows = cam["robot_from_camera"];
-      if (rows.size() != 3) cfg.problem(rows, "camera.robot_from_camera", "has " + std::to_string(rows.size()) + " rows; expected 3 rows of 4 numbers");
-      for (std::size_t r = 0; r < rows.size() && r < 3; ++r) {
-        YAML::Node holder;
-        holder["row"] = rows[r];
-        if (auto v = readNumbers(cfg, holder, "row", "camera.robot_from_camera[" + std::to_string(r) + "]", 4))
-          for (int c = 0; c < 4; ++c) T.matrix()(int(r), c) = (*v)[std::size_t(c)];
-      }
-    }
+    readPoseRows(cfg, cam, "robot_from_camera", "camera", T);
     try {
       out.camera = CameraModel(k, T);
     } catch (const InputError& e) {

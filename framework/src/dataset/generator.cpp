@@ -41,6 +41,7 @@ ExampleData toExampleData(const world::RenderedExample& ex, execution::GoodGrasp
   d.clutter = ex.clutter;
   d.noise = ex.noise;
   d.image = ex.render.image;
+  if (ex.own_camera) d.robot_from_camera = ex.render.image.camera.robotFromCamera();
   for (const auto& o : ex.objects) {
     ObjectLabel l;
     l.object_id = o.object_id;

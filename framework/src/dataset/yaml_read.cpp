@@ -138,4 +138,46 @@ std::string num(double v, int decimals) {
   return buf;
 }
 
+bool readPoseRows(YamlConfig& cfg, const YAML::Node& map, const std::string& key, const std::string& path,
+                  Eigen::Isometry3d& out) {
+  if (!isList(cfg, map, key, path)) return false;
+  const std::string where = join(path, key);
+  const YAML::Node rows = map[key];
+  if (rows.size() != 3) {
+    cfg.problem(rows, where, "has " + std::to_string(rows.size()) + " rows; expected 3 rows of 4 numbers");
+    return false;
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  bool ok = true;
+  for (std::size_t r = 0; r < 3; ++r) {
+    YAML::Node holder;
+    holder["row"] = rows[r];
+    if (auto v = readNumbers(cfg, holder, "row", where + "[" + std::to_string(r) + "]", 4))
+      for (int c = 0; c < 4; ++c) T.matrix()(int(r), c) = (*v)[std::size_t(c)];
+    else
+      ok = false;
+  }
+  if (!ok) return false;
+  // A pose whose 3x3 part is not a rotation would project every pixel to the wrong place without
+  // any error downstream (written with 6 decimals, a real rotation is orthonormal to about 1e-6).
+  const Eigen::Matrix3d R = T.linear();
+  const double off = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(off < 1e-4) || !(R.determinant() > 0)) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "R^T R differs from identity by %.3g, det %.3g", off, R.determinant());
+    cfg.problem(rows, where, std::string("rotation part is not a rotation (") + buf +
+                                 "); expected an orthonormal 3x3 block with determinant +1");
+    return false;
+  }
+  out = T;
+  return true;
+}
+
+void writePoseRows(std::ostream& o, const Eigen::Isometry3d& pose, const std::string& indent) {
+  const auto& T = pose.matrix();
+  for (int r = 0; r < 3; ++r)
+    o << indent << "- [" << num(T(r, 0), 6) << ", " << num(T(r, 1), 6) << ", " << num(T(r, 2), 6) << ", "
+      << num(T(r, 3), 6) << "]\n";
+}
+
 }  // namespace fewgrasp::dataset::detail

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 
 #include <spdlog/spdlog.h>
 
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/world/camera_jitter.h"
 
 namespace fewgrasp::world {
 namespace {
@@ -94,6 +96,8 @@ WorldPlan WorldPlan::make(const WorldConfig& config) {
       p.clutter = s.clutter_cycle[std::size_t(t) % s.clutter_cycle.size()];
       p.noise = s.noise;
       p.look_variation = s.look_variation;
+      p.camera_height_jitter_m = s.camera_height_jitter_m;
+      p.camera_tilt_jitter_deg = s.camera_tilt_jitter_deg;
       p.query_distractors = s.query_distractors;
       for (auto i : pool)
         if (i != p.targets[0] && i != p.targets[1]) p.distractor_pool.push_back(i);
@@ -228,9 +232,18 @@ RenderedTask renderTask(const WorldPlan& world, const TaskPlan& task, const Rend
     // A training example of varied look is drawn from a stream of its own, so the scenes of
     // a split without look variation are the same as before it existed.
     const bool noisy = task.noise || (task.look_variation > 0 && Rng(ep.seed).fork(78).bernoulli(task.look_variation));
+    // So is a varied camera pose: the scene is arranged in, drawn through and labelled by the
+    // example's own camera, whose pose the label records.
+    const bool ownCamera = task.camera_height_jitter_m > 0 || task.camera_tilt_jitter_deg > 0;
+    std::optional<Renderer> jittered;
+    if (ownCamera) {
+      Rng cameraRng = Rng(ep.seed).fork(79);
+      jittered.emplace(jitterCamera(renderer.camera(), task.camera_height_jitter_m, task.camera_tilt_jitter_deg, cameraRng));
+    }
+    const Renderer& view = jittered ? *jittered : renderer;
     bool ok = false;
     for (int attempt = 0; attempt < 25 && !ok; ++attempt) {
-      Arrangement a = arrange(req, world.config.arrangement, renderer.camera(), rng);
+      Arrangement a = arrange(req, world.config.arrangement, view.camera(), rng);
       if (a.status != ArrangementStatus::Placed) {
         spdlog::debug("{}/{}/{} attempt {}: the targets did not fit", task.split, task.id, ep.id, attempt);
         continue;
@@ -240,10 +253,11 @@ RenderedTask renderTask(const WorldPlan& world, const TaskPlan& task, const Rend
       ex.role = ep.role;
       ex.clutter = task.clutter;
       ex.noise = noisy;
+      ex.own_camera = ownCamera;
       ex.scene = std::move(a.scene);
       ex.scene.table.pattern_seed = std::uint32_t(rng.next());
       Rng noiseRng = rng.fork(77);
-      ex.render = noisy ? renderer.render(ex.scene, world.config.noise, noiseRng) : renderer.render(ex.scene);
+      ex.render = noisy ? view.render(ex.scene, world.config.noise, noiseRng) : view.render(ex.scene);
       // A distractor buried under others would be labelled without a single visible pixel:
       // take such objects off the table and draw the scene again.
         bool removed = false;
@@ -255,9 +269,9 @@ RenderedTask renderTask(const WorldPlan& world, const TaskPlan& task, const Rend
       }
       if (removed) {
         Rng again = rng.fork(77);
-        ex.render = noisy ? renderer.render(ex.scene, world.config.noise, again) : renderer.render(ex.scene);
+        ex.render = noisy ? view.render(ex.scene, world.config.noise, again) : view.render(ex.scene);
       }
-      ex.objects = labelScene(ex.scene, ex.render, renderer.camera(), ids, task.points);
+      ex.objects = labelScene(ex.scene, ex.render, view.camera(), ids, task.points);
       const std::string problem = targetProblem(ex, world.config.min_target_visible);
       if (!problem.empty()) {
         spdlog::debug("{}/{}/{} attempt {}: {}", task.split, task.id, ep.id, attempt, problem);

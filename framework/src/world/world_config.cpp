@@ -106,6 +106,12 @@ ParamSchema splitSchema() {
       .oneOf({"any", "from_support"});
   s.number("look_variation", 0.0, "share of examples rendered with the noise options (training: many looks)")
       .range(0, 1);
+  s.number("camera_height_jitter_m", 0.0,
+           "each example's camera rises or sinks by up to this (uniform, metres; its pose is written to the label)")
+      .range(0, 0.15);
+  s.number("camera_tilt_jitter_deg", 0.0,
+           "each example's camera tilts by up to this angle about a random horizontal axis (degrees)")
+      .range(0, 15);
   return s;
 }
 
@@ -241,6 +247,8 @@ WorldConfig WorldConfig::read(YamlConfig& cfg) {
     s.query_distractors = p.get<std::string>("query_distractors") == "any" ? QueryDistractors::Any
                                                                            : QueryDistractors::FromSupport;
     s.look_variation = p.get<double>("look_variation");
+    s.camera_height_jitter_m = p.get<double>("camera_height_jitter_m");
+    s.camera_tilt_jitter_deg = p.get<double>("camera_tilt_jitter_deg");
     const std::string key = "splits." + name;
     const YAML::Node node = sn[name];
     if (s.clutter_cycle.empty()) cfg.problem(node["clutter"], key + ".clutter", "empty list; expected at least one of N, C, D");
@@ -277,6 +285,12 @@ void WorldConfig::validate() const {
       throw InputError("splits." + s.name + ".pool = " + toString(s.pool) + "; expected " + toString(splitPool(s.name)));
     if (!(s.look_variation >= 0 && s.look_variation <= 1))
       throw InputError("splits." + s.name + ".look_variation = " + std::to_string(s.look_variation) + "; expected 0..1");
+    if (!(s.camera_height_jitter_m >= 0 && s.camera_height_jitter_m <= 0.15))
+      throw InputError("splits." + s.name + ".camera_height_jitter_m = " + std::to_string(s.camera_height_jitter_m) +
+                       "; expected 0..0.15");
+    if (!(s.camera_tilt_jitter_deg >= 0 && s.camera_tilt_jitter_deg <= 15))
+      throw InputError("splits." + s.name + ".camera_tilt_jitter_deg = " + std::to_string(s.camera_tilt_jitter_deg) +
+                       "; expected 0..15");
     if (s.tasks < 1) throw InputError("splits." + s.name + ".tasks = " + std::to_string(s.tasks) + "; expected at least 1");
     if (s.clutter_cycle.empty()) throw InputError("splits." + s.name + ".clutter: empty; expected N, C or D");
   }
@@ -326,6 +340,14 @@ std::string WorldConfig::toYaml() const {
       << (s.query_distractors == QueryDistractors::Any ? "any" : "from_support") << "\n";
     if (s.look_variation > 0) {
       std::snprintf(buf, sizeof buf, "    look_variation: %.6g\n", s.look_variation);
+      o << buf;
+    }
+    if (s.camera_height_jitter_m > 0) {
+      std::snprintf(buf, sizeof buf, "    camera_height_jitter_m: %.6g\n", s.camera_height_jitter_m);
+      o << buf;
+    }
+    if (s.camera_tilt_jitter_deg > 0) {
+      std::snprintf(buf, sizeof buf, "    camera_tilt_jitter_deg: %.6g\n", s.camera_tilt_jitter_deg);
       o << buf;
     }
   }

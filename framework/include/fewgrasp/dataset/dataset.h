@@ -77,6 +77,9 @@ struct ExampleData {
   std::string id;
   Clutter clutter = Clutter::NonCluttered;
   bool noise = false;
+  /// This example's own camera pose, where it differs from the dataset's (training data drawn
+  /// with camera jitter): label key `robot_from_camera`; load() puts it into image.camera.
+  std::optional<Eigen::Isometry3d> robot_from_camera;
   RgbdImage image;
   /// Every object in the scene (targets and distractors), in instance-map order.
   std::vector<ObjectLabel> objects;

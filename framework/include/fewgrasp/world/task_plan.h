@@ -37,6 +37,9 @@ struct TaskPlan {
   bool noise = false;
   /// Share of examples rendered with the noise options (SplitConfig::look_variation).
   double look_variation = 0;
+  /// Per-example camera pose variation (SplitConfig::camera_height_jitter_m, _tilt_jitter_deg).
+  double camera_height_jitter_m = 0;
+  double camera_tilt_jitter_deg = 0;
   QueryDistractors query_distractors = QueryDistractors::Any;
   /// Catalogue indices the task's scenes draw distractors from (the pool minus targets).
   std::vector<std::size_t> distractor_pool;
@@ -74,6 +77,7 @@ struct RenderedExample {
   ExampleRole role = ExampleRole::Query;
   Clutter clutter = Clutter::NonCluttered;
   bool noise = false;
+  bool own_camera = false;             ///< drawn through a varied camera (render.image.camera)
   Scene scene;
   RenderResult render;
   std::vector<ObjectTruth> objects;    ///< per scene object, scene order

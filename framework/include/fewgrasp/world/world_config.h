@@ -49,6 +49,12 @@ struct SplitConfig {
   /// and holes, another table), drawn per example: training that sees many looks does not
   /// learn one renderer's. 0 for the test splits, whose look is part of their definition.
   double look_variation = 0;
+  /// Camera pose varied per example (training: nothing may depend on one camera pose): the
+  /// camera rises or sinks by up to this much (uniform in [-h, h], metres) ...
+  double camera_height_jitter_m = 0;
+  /// ... and tilts by up to this angle (uniform in [0, t] degrees) about a random horizontal
+  /// axis through its centre. 0 and 0: every example through the configured camera.
+  double camera_tilt_jitter_deg = 0;
   int examples() const { return training > 0 ? training + query : support + query; }
 };
 
