@@ -1,17 +1,13 @@
 // Meta-training of IGML (paper §III-B, eqs. 2-3) on a fewgrasp dataset's train split.
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <functional>
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <sstream>
-#include <thread>
 #include <utility>
 
-#include <ATen/Parallel.h>
 #include <spdlog/spdlog.h>
 #include <torch/autograd.h>
 
@@ -27,35 +23,16 @@
 #include "fewgrasp/learning/distributed.h"
 #include "fewgrasp/learning/loss_curve.h"
 #include "fewgrasp/learning/lr_schedule.h"
+#include "fewgrasp/learning/provenance.h"
 #include "fewgrasp/learning/seed.h"
 #include "fewgrasp/learning/tensor.h"
 #include "fewgrasp/learning/training_guard.h"
 #include "fewgrasp/learning/weight_average.h"
 #include "igml_policy.h"
+#include "step_prefetcher.h"
 
 namespace fewgrasp::igml {
 namespace {
-
-std::string fnv1a(const std::string& text, std::uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
-/// The commit of the source tree the config lives in, or "unknown" outside git.
-std::string gitCommit(const std::filesystem::path& folder) {
-  const std::string cmd = "git -C '" + (folder.empty() ? std::string(".") : folder.string()) +
-                          "' rev-parse --short HEAD 2>/dev/null";
-  std::string out;
-  if (FILE* f = popen(cmd.c_str(), "r")) {
-    char buf[64];
-    while (fgets(buf, sizeof buf, f)) out += buf;
-    pclose(f);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out.empty() ? "unknown" : out;
-}
 
 std::optional<BranchLabel> queryBranch(const dataset::ExampleData& ex, int b) {
   const dataset::ObjectLabel* t = ex.target(b);
@@ -71,96 +48,55 @@ std::optional<BranchLabel> supportBranch(const dataset::ExampleData& ex, int b) 
   return BranchLabel{{demo->grasp}, demo->pose_known};
 }
 
-struct Batch {
-  torch::Tensor sx, sy, qx, qy;
+/// The tasks meta-training learns from and those validation judges (named by
+/// validation_split and validation_tasks).
+struct TaskChoice {
+  std::vector<const dataset::Task*> train, validation;
 };
 
-/// The images of one meta-step, loaded and augmented, and the time that took.
-struct StepBatches {
-  std::vector<Batch> tasks;
-  double seconds = 0;
-};
-
-/// Loads one step's batches ahead on a single worker thread kept for the whole run, or in line
-/// when not threaded. One thread throughout: with a new thread per step (std::async) the
-/// process grew by about 2 MB a step (23 GB at step 11 700) and the loading thread page-faulted
-/// its batches afresh each step (168 947 minor faults in 5 s; none with one thread).
-/// One step is in flight at a time: request(s), then take() before the next request.
-class StepPrefetcher {
- public:
-  using Load = std::function<StepBatches(std::size_t)>;
-  StepPrefetcher(Load load, bool threaded) : load_(std::move(load)) {
-    if (threaded) worker_ = std::thread([this] { run(); });
+TaskChoice chooseTasks(const dataset::Dataset& ds, const plugin::Params& p, const std::filesystem::path& config_file) {
+  TaskChoice c;
+  const auto& all_tasks = ds.tasks("train");
+  const int n_val = p.get<int>("validation_tasks");
+  const std::string validation_split = p.get<std::string>("validation_split");
+  if (validation_split.empty()) {
+    if (int(all_tasks.size()) <= n_val)
+      throw InputError("validation_tasks = " + std::to_string(n_val) + ": the train split has only " +
+                       std::to_string(all_tasks.size()) + " tasks");
+    for (std::size_t i = 0; i < all_tasks.size(); ++i)
+      (int(i) < int(all_tasks.size()) - n_val ? c.train : c.validation).push_back(&all_tasks[i]);
+    return c;
   }
-  StepPrefetcher(const StepPrefetcher&) = delete;
-  StepPrefetcher& operator=(const StepPrefetcher&) = delete;
-  ~StepPrefetcher() {
-    if (!worker_.joinable()) return;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    changed_.notify_all();
-    worker_.join();
-  }
+  // Validating on another split (unseen families) is what model choice should rest on; holding
+  // train tasks out as well would only take tasks from meta-training.
+  if (validation_split == "train")
+    throw InputError(config_file.string() + ": training.validation_split = train: validate on another split "
+                     "(or leave it empty to hold out the last validation_tasks train tasks)");
+  if (!ds.hasSplit(validation_split))
+    throw InputError(config_file.string() + ": training.validation_split = " + validation_split + ": " +
+                     p.path("dataset").string() + " has no such split");
+  for (const auto& t : all_tasks) c.train.push_back(&t);
+  const auto& split_tasks = ds.tasks(validation_split);
+  const std::size_t n = n_val == 0 ? split_tasks.size() : std::min<std::size_t>(std::size_t(n_val), split_tasks.size());
+  for (std::size_t i = 0; i < n; ++i) c.validation.push_back(&split_tasks[i]);
+  return c;
+}
 
-  /// Starts loading `step` (in line: remembers it for take()).
-  void request(std::size_t step) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      pending_ = step;
-    }
-    changed_.notify_all();
-  }
-
-  /// The batches of the step last requested; rethrows what loading threw.
-  StepBatches take() {
-    if (!worker_.joinable()) {
-      const std::size_t step = *pending_;
-      pending_.reset();
-      return load_(step);
-    }
-    std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [this] { return ready_.has_value() || error_; });
-    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-    StepBatches out = std::move(*ready_);
-    ready_.reset();
-    return out;
-  }
-
- private:
-  void run() {
-    at::init_num_threads();  // this thread takes the intra-op thread count set by --threads
-    std::unique_lock<std::mutex> lock(mutex_);
-    while (true) {
-      changed_.wait(lock, [this] { return stop_ || pending_.has_value(); });
-      if (stop_) return;
-      const std::size_t step = *pending_;
-      pending_.reset();
-      lock.unlock();
-      std::optional<StepBatches> out;
-      std::exception_ptr error;
-      try {
-        out = load_(step);
-      } catch (...) {
-        error = std::current_exception();
-      }
-      lock.lock();
-      ready_ = std::move(out);
-      error_ = error;
-      changed_.notify_all();
-    }
-  }
-
-  Load load_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::optional<std::size_t> pending_;
-  std::optional<StepBatches> ready_;
-  std::exception_ptr error_;
-  bool stop_ = false;
-  std::thread worker_;  // last: started once the members it uses exist
-};
+/// The augmentation keys of the training schema, checked.
+dataset::AugmentationOptions augmentationOptions(const plugin::Params& p) {
+  dataset::AugmentationOptions aug;
+  aug.max_translation_px = p.get<double>("max_translation_px");
+  aug.max_rotation_deg = p.get<double>("max_rotation_deg");
+  aug.max_zoom = p.get<double>("max_zoom");
+  aug.right_angles = p.get<bool>("right_angles");
+  aug.flips = p.get<bool>("flips");
+  aug.max_brightness = p.get<double>("max_brightness");
+  aug.max_channel_gain = p.get<double>("max_channel_gain");
+  aug.permute_channels = p.get<bool>("permute_channels");
+  aug.swap_probability = p.get<double>("swap_probability");
+  aug.validate();
+  return aug;
+}
 
 /// Sums the workers' meta-gradients, meta losses and adaptive losses in one round trip. A
 /// gradient no worker defined (a parameter outside every task's graph) stays undefined, as in
@@ -246,47 +182,16 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
 
   const dataset::Dataset ds = dataset::Dataset::open(p.path("dataset"));
   if (!ds.hasSplit("train")) throw InputError(p.path("dataset").string() + ": dataset has no train split");
-  const auto& all_tasks = ds.tasks("train");
-  const int n_val = p.get<int>("validation_tasks");
-  const std::string validation_split = p.get<std::string>("validation_split");
-  std::vector<const dataset::Task*> train_tasks, val_tasks;
-  if (validation_split.empty()) {
-    if (int(all_tasks.size()) <= n_val)
-      throw InputError("validation_tasks = " + std::to_string(n_val) + ": the train split has only " +
-                       std::to_string(all_tasks.size()) + " tasks");
-    for (std::size_t i = 0; i < all_tasks.size(); ++i)
-      (int(i) < int(all_tasks.size()) - n_val ? train_tasks : val_tasks).push_back(&all_tasks[i]);
-  } else {
-    // Validating on another split (unseen families) is what model choice should rest on; holding
-    // train tasks out as well would only take tasks from meta-training.
-    if (validation_split == "train")
-      throw InputError(request.config_file.string() + ": training.validation_split = train: validate on another split "
-                       "(or leave it empty to hold out the last validation_tasks train tasks)");
-    if (!ds.hasSplit(validation_split))
-      throw InputError(request.config_file.string() + ": training.validation_split = " + validation_split + ": " +
-                       p.path("dataset").string() + " has no such split");
-    for (const auto& t : all_tasks) train_tasks.push_back(&t);
-    const auto& split_tasks = ds.tasks(validation_split);
-    const std::size_t n = n_val == 0 ? split_tasks.size() : std::min<std::size_t>(std::size_t(n_val), split_tasks.size());
-    for (std::size_t i = 0; i < n; ++i) val_tasks.push_back(&split_tasks[i]);
-  }
+  const TaskChoice tasks = chooseTasks(ds, p, request.config_file);
+  const std::vector<const dataset::Task*>& train_tasks = tasks.train;
+  const std::vector<const dataset::Task*>& val_tasks = tasks.validation;
   const int k_shot = p.get<int>("support_shots"), n_query = p.get<int>("query_per_task");
   for (const dataset::Task* t : train_tasks)
     if (int(t->training.size()) < k_shot + n_query)
       throw InputError(t->id + ": " + std::to_string(t->training.size()) + " training examples, but support_shots + query_per_task = " +
                        std::to_string(k_shot + n_query));
 
-  dataset::AugmentationOptions aug;
-  aug.max_translation_px = p.get<double>("max_translation_px");
-  aug.max_rotation_deg = p.get<double>("max_rotation_deg");
-  aug.max_zoom = p.get<double>("max_zoom");
-  aug.right_angles = p.get<bool>("right_angles");
-  aug.flips = p.get<bool>("flips");
-  aug.max_brightness = p.get<double>("max_brightness");
-  aug.max_channel_gain = p.get<double>("max_channel_gain");
-  aug.permute_channels = p.get<bool>("permute_channels");
-  aug.swap_probability = p.get<double>("swap_probability");
-  aug.validate();
+  dataset::AugmentationOptions aug = augmentationOptions(p);
   const bool augment = p.get<bool>("augment");
   // Exchanging o1 and o2 and permuting colour channels change which object the task is
   // about and what it looks like, so they are drawn once per task and applied to its support
@@ -316,14 +221,7 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   meta["adaptive_loss"] = std::to_string(inner_.loss.kappa) + "," + std::to_string(inner_.loss.alpha) + "," +
                           std::to_string(inner_.loss.nu);
   meta["second_order"] = second_order ? "true" : "false";
-  meta["config_file"] = request.config_file.string();
-  meta["config"] = request.config_text;
-  meta["seed"] = std::to_string(request.seed);
-  meta["dataset"] = ds.root().string();
-  meta["dataset_name"] = ds.info().name;
-  meta["dataset_seed"] = std::to_string(ds.info().seed);
-  meta["dataset_hash"] = fnv1a(readTextFile(ds.root() / "dataset.yaml") + readTextFile(ds.root() / "objects.yaml"));
-  meta["commit"] = gitCommit(request.config_file.parent_path());
+  for (const auto& [key, value] : learning::trainingProvenance(request, ds)) meta[key] = value;
   // What a resume must not change silently: the recorded settings that decide the weights
   // (older last.pt files lack the "setting." entries; the others they have).
   std::map<std::string, std::string> resume_keys =
