@@ -154,10 +154,16 @@ void runEval(const EvalOptions& o) {
   // Branch o1's confidence and whether o1 was right, per policy and shots: the reliability
   // diagrams and expected calibration errors written after the table.
   std::map<std::string, std::pair<std::vector<double>, std::vector<bool>>> confidence;
+  // Every policy is made (its checkpoint loaded and matched to its parameters) before the first
+  // is evaluated: a checkpoint that does not fit fails at once, not after the policies before it
+  // have run for minutes and their results are lost.
+  std::vector<std::shared_ptr<Policy>> made;
+  for (const PolicyChoice& pc : policies) made.push_back(registry().create<Policy>(pc.plugin, pc.params));
   Progress progress("evaluation", policies.size() * shots.size() * tasks.size());
   std::size_t done = 0;
-  for (const PolicyChoice& pc : policies) {
-    auto policy = registry().create<Policy>(pc.plugin, pc.params);
+  for (std::size_t pi = 0; pi < policies.size(); ++pi) {
+    const PolicyChoice& pc = policies[pi];
+    std::shared_ptr<Policy> policy = std::move(made[pi]);
     for (const std::int64_t k : shots) {
       const std::string shot_label = std::to_string(k) + "-shot";
       for (const dataset::Task* t : tasks) {
