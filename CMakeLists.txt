@@ -16,6 +16,7 @@ option(FEWGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(FEWGRASP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 option(FEWGRASP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FEWGRASP_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(FEWGRASP_BUILD_PYTHON "Build the Python bindings (python/) when pybind11 and a Python 3 with numpy are found" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -40,6 +41,14 @@ foreach(_dir IN LISTS _plugin_dirs)
     add_subdirectory(${_dir})
   endif()
 endforeach()
+
+# The Python bindings (docs/python.md); before the tests, which run them with pytest.
+if(FEWGRASP_BUILD_PYTHON)
+  include(FewgraspPython)
+  if(FEWGRASP_PYTHON_FOUND)
+    add_subdirectory(python)
+  endif()
+endif()
 
 if(FEWGRASP_BUILD_TESTS)
   enable_testing()

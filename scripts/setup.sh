@@ -19,6 +19,7 @@ PACKAGES=(
   libgloo-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libspdlog-dev libfmt-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()
