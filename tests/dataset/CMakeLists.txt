@@ -1,3 +1,3 @@
 fewgrasp_add_test(test_dataset SOURCES
-  dataset_test.cpp check_test.cpp augmentation_test.cpp test_dataset_fixture.cpp
+  dataset_test.cpp check_test.cpp augmentation_test.cpp import_test.cpp test_dataset_fixture.cpp
   LIBRARIES opencv::imgcodecs)

@@ -1,4 +1,4 @@
-// `fewgrasp dataset generate|check|show`: synthetic datasets in the fewgrasp format
+// `fewgrasp dataset generate|import|check|show`: synthetic or imported datasets in the fewgrasp format
 // (docs/dataset-format.md), their validation and a contact sheet of labelled examples.
 #include <filesystem>
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "fewgrasp/dataset/contact_sheet.h"
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/dataset/generator.h"
+#include "fewgrasp/dataset/import.h"
 #include "fewgrasp/world/world_config.h"
 
 namespace fs = std::filesystem;
@@ -40,6 +41,32 @@ struct ShowOptions {
   bool good_grasps = false;
   std::string out = "contact_sheet.png";
 };
+
+struct ImportCliOptions {
+  std::string format, source, out, name;
+  double test_fraction = 0.2, validation_fraction = 0.1, depth_unit_m = 1.0;
+  std::uint64_t seed = 0;
+  std::optional<double> fx, fy, cx, cy;
+  std::string depth = "perfect";
+};
+
+void runImport(const ImportCliOptions& c) {
+  dataset::ImportOptions o;
+  if (!dataset::parseImportFormat(c.format, o.format))
+    throw UsageError("--format " + c.format + "; expected cornell or jacquard");
+  o.name = c.name;
+  o.test_fraction = c.test_fraction;
+  o.validation_fraction = c.validation_fraction;
+  o.seed = c.seed;
+  o.fx = c.fx;
+  o.fy = c.fy;
+  o.cx = c.cx;
+  o.cy = c.cy;
+  o.jacquard_stereo_depth = c.depth == "stereo";
+  o.depth_unit_m = c.depth_unit_m;
+  const auto s = dataset::importDataset(c.source, c.out, o);
+  std::cout << c.source << " (" << c.format << "): " << s.describe() << " -> " << c.out << "\n";
+}
 
 void runGenerate(const GenerateOptions& o) {
   world::WorldConfig config = world::WorldConfig::load(o.config);
@@ -98,7 +125,7 @@ void runShow(const ShowOptions& o) {
 }
 
 void addDatasetCommand(CLI::App& app, const GlobalOptions&) {
-  auto* cmd = app.add_subcommand("dataset", "Generate, check and view instance-grasping datasets");
+  auto* cmd = app.add_subcommand("dataset", "Generate, import, check and view instance-grasping datasets");
   cmd->require_subcommand(1);
 
   auto g = std::make_shared<GenerateOptions>();
@@ -108,6 +135,26 @@ void addDatasetCommand(CLI::App& app, const GlobalOptions&) {
   gen->add_option("--seed", g->seed, "Master seed (overrides the config's seed)");
   gen->add_option("--out", g->out, "Output folder (new or empty; default out/datasets/<name>)");
   gen->callback([g] { runGenerate(*g); });
+
+  auto im = std::make_shared<ImportCliOptions>();
+  auto* imp = cmd->add_subcommand("import",
+                                  "Convert the Cornell or Jacquard grasp data set into the fewgrasp format "
+                                  "(docs/dataset-format.md, \"Importing Cornell and Jacquard\")");
+  imp->add_option("--format", im->format, "Layout of SRC: cornell or jacquard")->required()->check(CLI::IsMember({"cornell", "jacquard"}));
+  imp->add_option("SRC", im->source, "The data set's root folder (Cornell's 01..10 folders, Jacquard's object folders)")->required();
+  imp->add_option("--out", im->out, "Output folder (new or empty; written beside it and renamed when checked)")->required();
+  imp->add_option("--name", im->name, "Dataset name (default: SRC's folder name)");
+  imp->add_option("--test-fraction", im->test_fraction, "Share of objects whose scenes form test1 (pool test)")->check(CLI::Range(0.0, 0.99));
+  imp->add_option("--validation-fraction", im->validation_fraction,
+                  "Share of the other objects held out in train (GR-ConvNet's validation)")->check(CLI::Range(0.0, 0.99));
+  imp->add_option("--seed", im->seed, "Seed of the object split");
+  imp->add_option("--fx", im->fx, "Focal length in px (default: Cornell 525, the Kinect v1's nominal; Jacquard the image width)")->check(CLI::PositiveNumber);
+  imp->add_option("--fy", im->fy, "Focal length in px along v (default: fx)")->check(CLI::PositiveNumber);
+  imp->add_option("--cx", im->cx, "Principal point u in px (default: the image centre)");
+  imp->add_option("--cy", im->cy, "Principal point v in px (default: the image centre)");
+  imp->add_option("--depth", im->depth, "Jacquard: which depth TIFF, perfect or stereo")->check(CLI::IsMember({"perfect", "stereo"}));
+  imp->add_option("--depth-unit", im->depth_unit_m, "Metres per unit of a depth TIFF's values")->check(CLI::PositiveNumber);
+  imp->callback([im] { runImport(*im); });
 
   auto c = std::make_shared<CheckOptions>();
   auto* chk = cmd->add_subcommand("check",

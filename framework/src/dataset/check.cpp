@@ -227,15 +227,18 @@ CheckReport check(const fs::path& dir, const CheckOptions& options) {
       c.addAll(*cfg);
       const fs::path tf = td / detail::kTaskFile;
       const std::string wantPool = expectedPool(sc.name);
-      for (int b = 0; b < 2; ++b) {
+      // An indiscriminate task (targets: []) has no targets to check and needs no support.
+      const bool indiscriminate = t.targets[0].empty() && t.targets[1].empty();
+      for (int b = 0; b < 2 && !indiscriminate; ++b) {
         auto it = pools.find(t.targets[b]);
         if (it == pools.end()) c.add(tf, "targets[" + std::to_string(b) + "].object '" + t.targets[b] + "' is not in objects.yaml");
         else if (it->second != wantPool)
           c.add(tf, "targets[" + std::to_string(b) + "].object '" + t.targets[b] + "' is a " + it->second +
                         " object in split '" + sc.name + "'; expected a " + wantPool + " object");
       }
-      if (t.targets[0] == t.targets[1]) c.add(tf, "targets: o1 and o2 are the same object '" + t.targets[0] + "'");
-      if (t.support.empty()) c.add(tf, "examples.support is empty; expected at least one support example");
+      if (!indiscriminate && t.targets[0] == t.targets[1])
+        c.add(tf, "targets: o1 and o2 are the same object '" + t.targets[0] + "'");
+      if (!indiscriminate && t.support.empty()) c.add(tf, "examples.support is empty; expected at least one support example");
       std::set<std::string> stems;
       for (const auto* list : {&t.support, &t.query, &t.training, &t.held_out})
         for (const auto& e : *list) stems.insert(e.id);
@@ -302,7 +305,7 @@ CheckReport check(const fs::path& dir, const CheckOptions& options) {
               checkGrasp(c, e.good_grasps, "good grasp of " + o.object_id, o.good_grasps[gi], inst, o.instance, true,
                          &info.camera, depth, good_lines[oi][gi]);
           }
-          for (int b = 0; b < 2; ++b)
+          for (int b = 0; b < 2 && !(t.targets[0].empty() && t.targets[1].empty()); ++b)
             if (!d.target(b)) c.add(e.label, "objects: no object with branch " + std::to_string(b) + "; expected o1 and o2 in every example");
         }
         ++done;

@@ -240,8 +240,10 @@ std::string taskYaml(const Task& t, const std::vector<std::string>& support, con
     for (std::size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
     o << "]\n";
   };
-  o << "format_version: " << kFormatVersion << "\nid: " << t.id << "\nsplit: " << t.split << "\ntargets:\n";
-  for (int b = 0; b < 2; ++b)
+  o << "format_version: " << kFormatVersion << "\nid: " << t.id << "\nsplit: " << t.split << "\ntargets:";
+  if (t.targets[0].empty() && t.targets[1].empty()) o << " []\n";  // an indiscriminate task (imported data)
+  else o << "\n";
+  for (int b = 0; b < 2 && !t.targets[b].empty(); ++b)
     o << "  - {branch: " << b << ", object: " << t.targets[b] << ", point: " << t.target_points[b] << "}\n";
   o << "clutter: " << toString(t.clutter) << "\nnoise: " << (t.noise ? "true" : "false") << "\nsupport_distractors: [";
   for (std::size_t i = 0; i < t.support_distractors.size(); ++i) o << (i ? ", " : "") << t.support_distractors[i];
@@ -271,7 +273,10 @@ bool readTask(YamlConfig& cfg, const fs::path& folder, const std::string& split,
     cfg.problem(root["id"], "id", "value '" + out.id + "' differs from the folder name '" + folder.filename().string() + "'");
   if (isList(cfg, root, "targets", "")) {
     const YAML::Node t = root["targets"];
-    if (t.size() != 2) cfg.problem(t, "targets", "has " + std::to_string(t.size()) + " entries; expected 2 (o1, o2)");
+    // No entries: an indiscriminate task (single-object data imported from Cornell or Jacquard),
+    // whose objects are all labelled for indiscriminate grasping; its ids stay empty.
+    if (t.size() != 2 && t.size() != 0)
+      cfg.problem(t, "targets", "has " + std::to_string(t.size()) + " entries; expected 2 (o1, o2), or none for an indiscriminate task");
     for (std::size_t i = 0; i < t.size() && i < 2; ++i) {
       const std::string p = "targets[" + std::to_string(i) + "]";
       if (!isMap(cfg, t[i], p)) continue;
