@@ -238,3 +238,49 @@ TEST(DatasetImport, SourceWithoutAnnotationsNamesWhatWasExpected) {
   o.format = ImportFormat::Jacquard;
   EXPECT_THAT(message([&] { importDataset(src, src / "out", o); }), HasSubstr("no *_grasps.txt files"));
 }
+
+namespace {
+
+// A checked import of three Cornell scenes, to plant faults in.
+fs::path importedCornell(const std::string& name) {
+  const fs::path src = dataset_test::tempFolder(name + "_src"), out = dataset_test::tempFolder(name) / "ds";
+  for (int i = 0; i < 3; ++i) writeCornellScene(src / "01", "pcd040" + std::to_string(i), false);
+  ImportOptions o;
+  o.test_fraction = 0.0;
+  o.validation_fraction = 0.0;
+  importDataset(src, out, o);
+  return out;
+}
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void replaceIn(const fs::path& p, const std::string& from, const std::string& to) {
+  std::string s = readAll(p);
+  const auto at = s.find(from);
+  ASSERT_NE(at, std::string::npos) << from << " not in " << p;
+  writeText(p, s.replace(at, from.size(), to));
+}
+
+}  // namespace
+
+TEST(IndiscriminateTaskCheck, AnObjectMarkedAsATargetIsReported) {
+  const fs::path ds = importedCornell("indiscriminate_branch");
+  replaceIn(ds / "train" / "task_000" / "pcd0400_label.yaml", "branch: -1", "branch: 0");
+  const CheckReport r = check(ds);
+  std::string all;
+  for (const auto& p : r.problems) all += p.format() + "\n";
+  // Reported twice: as a target without target_grasps, and as no target of this task.
+  EXPECT_THAT(all, HasSubstr("pcd0400_label.yaml: objects[0] (pcd0400): branch 0 but the task's target is ''"));
+  EXPECT_EQ(r.problems.size(), 2u) << all;
+}
+
+TEST(IndiscriminateTaskCheck, ATaskWithOneTargetIsStillRefused) {
+  const fs::path ds = importedCornell("indiscriminate_one");
+  replaceIn(ds / "train" / "task_001" / "task.yaml", "targets: []", "targets:\n  - {branch: 0, object: pcd0401, point: 0}");
+  const CheckReport r = check(ds);
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.problems[0].format(), HasSubstr("targets: has 1 entries; expected 2 (o1, o2), or none for an indiscriminate task"));
+}

@@ -41,8 +41,8 @@ std::string ImportSummary::describe() const {
   if (dropped)
     s << "; not imported: " << outside << " grasps centred outside the image, " << too_wide
       << " wider than the format allows (200 px, or 87.5 mm at their depth), " << off_object << " off the object's mask";
-  if (nan_rectangles) s << "; " << nan_rectangles << " rectangles with NaN corners skipped";
-  if (negative_files) s << "; " << negative_files << " cneg.txt files (negative rectangles) not imported: the format has none";
+  if (nan_rectangles) s << "; " << nan_rectangles << " rectangle(s) with NaN corners skipped";
+  if (negative_files) s << "; " << negative_files << " cneg.txt file(s) (negative rectangles) not imported: the format has none";
   return s.str();
 }
 
