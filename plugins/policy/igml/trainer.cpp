@@ -57,6 +57,13 @@ struct TaskChoice {
 TaskChoice chooseTasks(const dataset::Dataset& ds, const plugin::Params& p, const std::filesystem::path& config_file) {
   TaskChoice c;
   const auto& all_tasks = ds.tasks("train");
+  // An indiscriminate task (targets: [], e.g. imported Cornell or Jacquard scenes) has no
+  // demonstration to adapt to: it would train as a task whose every label is "no grasp here".
+  for (const auto& t : all_tasks)
+    if (t.targets[0].empty() || t.targets[1].empty())
+      throw InputError(ds.root().string() + ": train/" + t.id +
+                       " has no targets (an indiscriminate task, e.g. imported Cornell or Jacquard data); IGML meta-trains "
+                       "on instance tasks with o1 and o2: train GR-ConvNet on such data instead");
   const int n_val = p.get<int>("validation_tasks");
   const std::string validation_split = p.get<std::string>("validation_split");
   if (validation_split.empty()) {

@@ -2,6 +2,8 @@
 // interrupted run and final.pt holds the mean of the snapshots; loading the images on a second
 // thread trains the same weights as loading them in line.
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <unistd.h>
 
@@ -250,6 +252,38 @@ TEST(IgmlTraining, AValidationSplitTheDatasetLacksOrTheTrainSplitIsRefusedNaming
     } catch (const InputError& e) {
       EXPECT_THAT(e.what(), HasSubstr("training.validation_split = " + split));
     }
+  }
+}
+
+// Imported single-object data (targets: []) has no demonstration to adapt to; IGML refuses it
+// by name instead of training on labels that say "no grasp here" everywhere.
+TEST(IgmlTraining, ATrainSplitWithAnIndiscriminateTaskIsRefusedNamingIt) {
+  const fs::path copy = tinyDataset() / "indiscriminate";
+  fs::copy(tinyDataset() / "tiny", copy, fs::copy_options::recursive);
+  const fs::path task = copy / "train" / "task_000" / "task.yaml";
+  std::ifstream in(task);
+  std::string text, line;
+  bool in_targets = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("targets:", 0) == 0) {
+      text += "targets: []\n";
+      in_targets = true;
+      continue;
+    }
+    if (in_targets && line.rfind("  - ", 0) == 0) continue;
+    in_targets = false;
+    text += line + "\n";
+  }
+  in.close();
+  std::ofstream(task) << text;
+  IgmlPolicy policy(smallPolicy(), Variant::P);
+  TrainingRequest r = request(policy, tinyDataset() / "indiscriminate_out", -1);
+  r.params.set("dataset", copy.string());
+  try {
+    policy.train(r);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("train/task_000 has no targets"));
   }
 }
 
