@@ -43,6 +43,18 @@ if(_learning_sources)
   else()
     message(STATUS "fewgrasp: no Gloo headers found: training runs in one process only (install libgloo-dev)")
   endif()
+  # NCCL (GPU to GPU sums) only against a CUDA libtorch whose c10d has it: libtorch's config then
+  # sets TORCH_CUDA_LIBRARIES, and ProcessGroupNCCL.hpp needs nccl.h (CUDA libtorch or libnccl-dev).
+  # Debian's CPU libtorch ships the header without the code, so it is not used there.
+  find_file(_c10d_nccl_header torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp HINTS ${TORCH_INCLUDE_DIRS})
+  find_path(FEWGRASP_NCCL_INCLUDE_DIR nccl.h HINTS ${TORCH_INCLUDE_DIRS} ${CUDAToolkit_INCLUDE_DIRS} ${CUDA_INCLUDE_DIRS})
+  if(TORCH_CUDA_LIBRARIES AND _c10d_nccl_header AND FEWGRASP_NCCL_INCLUDE_DIR AND FEWGRASP_GLOO_INCLUDE_DIR)
+    target_compile_definitions(fewgrasp_learning PRIVATE FEWGRASP_HAVE_NCCL USE_C10D_NCCL)
+    target_include_directories(fewgrasp_learning PRIVATE ${FEWGRASP_NCCL_INCLUDE_DIR})
+    message(STATUS "fewgrasp: multi-process training on GPUs with c10d NCCL (${FEWGRASP_NCCL_INCLUDE_DIR}/nccl.h)")
+  elseif(TORCH_CUDA_LIBRARIES)
+    message(STATUS "fewgrasp: CUDA libtorch without NCCL headers (nccl.h) or Gloo's: several GPU workers sum through Gloo")
+  endif()
 endif()
 
 # The `fewgrasp` program. Each subcommand is one file in src/cli/ that registers itself.

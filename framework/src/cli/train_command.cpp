@@ -33,6 +33,7 @@ struct TrainOptions {
   bool check_only = false;
   int nproc = 1;
   double dist_timeout_s = 300;
+  std::string dist_backend = "auto";
 };
 
 /// RANK of this process when it is a worker of a multi-process run, else 0.
@@ -100,6 +101,7 @@ void runTrain(const TrainOptions& o) {
   request.allow_changes = o.allow_changes;
   request.max_steps = o.max_steps;
   request.distributed_timeout_s = o.dist_timeout_s;
+  request.distributed_backend = o.dist_backend;
   if (o.check_only) {
     std::cout << o.config << ": valid training configuration for '" << name << "'\n";
     return;
@@ -137,12 +139,17 @@ void addTrainCommand(CLI::App& app, const GlobalOptions&) {
   cmd->add_flag("--check", o->check_only, "Validate the file and exit");
   cmd->add_option("--nproc", o->nproc,
                   "Start this many local worker processes (data-parallel: each takes a share of every meta-batch's "
-                  "tasks; rank 0 writes). Other launchers (torchrun, Slurm, mpirun) set RANK, WORLD_SIZE, MASTER_ADDR, "
+                  "tasks, or of every GR-ConvNet batch's images; rank 0 writes). Other launchers (torchrun, Slurm, mpirun) set RANK, WORLD_SIZE, MASTER_ADDR, "
                   "MASTER_PORT (or FEWGRASP_STORE_FILE) instead")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--dist-timeout", o->dist_timeout_s,
                   "Seconds a worker waits for the others (rendezvous, each gradient sum) before it stops with an error")
       ->check(CLI::Range(1.0, 86400.0));
+  cmd->add_option("--dist-backend", o->dist_backend,
+                  "How the workers sum their gradients: gloo (CPU, any device through host memory), nccl (GPU to "
+                  "GPU; only in a build against a CUDA libtorch with NCCL), or auto: nccl when the policy's device is "
+                  "cuda and NCCL is built in, else gloo")
+      ->check(CLI::IsMember({"auto", "gloo", "nccl"}));
   cmd->callback([o] { runTrain(*o); });
 }
 

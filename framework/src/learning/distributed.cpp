@@ -5,12 +5,21 @@
 #include <cstdlib>
 #include <optional>
 
+#include <torch/autograd.h>
+
 #include "fewgrasp/core/error.h"
 
 #ifdef FEWGRASP_HAVE_GLOO
 #include <torch/csrc/distributed/c10d/FileStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
+#endif
+// NCCL: only in a build against a CUDA libtorch whose c10d has it (framework/CMakeLists.txt
+// defines FEWGRASP_HAVE_NCCL and USE_C10D_NCCL then). Debian's libtorch ships the header but
+// not the code (its ProcessGroupNCCL.hpp is empty without USE_C10D_NCCL, and libtorch_cpu
+// has no ProcessGroupNCCL symbol), so there this part is left out.
+#ifdef FEWGRASP_HAVE_NCCL
+#include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
 #endif
 
 namespace fewgrasp::learning {
@@ -46,6 +55,22 @@ std::string firstLine(const std::exception& e) {
 
 }  // namespace
 
+CommunicationBackend parseCommunicationBackend(const std::string& text, const std::string& what) {
+  if (text == "auto") return CommunicationBackend::Auto;
+  if (text == "gloo") return CommunicationBackend::Gloo;
+  if (text == "nccl") return CommunicationBackend::Nccl;
+  throw InputError(what + " = '" + text + "': expected auto, gloo or nccl");
+}
+
+std::string toString(CommunicationBackend backend) {
+  switch (backend) {
+    case CommunicationBackend::Auto: return "auto";
+    case CommunicationBackend::Gloo: return "gloo";
+    case CommunicationBackend::Nccl: return "nccl";
+  }
+  return "auto";
+}
+
 DistributedEnvironment DistributedEnvironment::fromEnvironment() {
   DistributedEnvironment d;
   d.world_size = envInteger("WORLD_SIZE", 1, 1, 1 << 16);
@@ -61,24 +86,60 @@ DistributedEnvironment DistributedEnvironment::fromEnvironment() {
   return d;
 }
 
-#ifdef FEWGRASP_HAVE_GLOO
 struct ProcessGroup::Backend {
+  /// Where the flat buffer of a collective lives: the CPU for Gloo, the worker's GPU for NCCL.
+  torch::Device buffer_device{torch::kCPU};
+#ifdef FEWGRASP_HAVE_GLOO
   c10::intrusive_ptr<c10d::Store> store;
   c10::intrusive_ptr<c10d::ProcessGroupGloo> gloo;
+#endif
+#ifdef FEWGRASP_HAVE_NCCL
+  c10::intrusive_ptr<c10d::ProcessGroupNCCL> nccl;
+#endif
 };
+
+#ifdef FEWGRASP_HAVE_GLOO
 bool ProcessGroup::available() { return true; }
 #else
-struct ProcessGroup::Backend {};
 bool ProcessGroup::available() { return false; }
 #endif
+#ifdef FEWGRASP_HAVE_NCCL
+bool ProcessGroup::ncclAvailable() { return true; }
+#else
+bool ProcessGroup::ncclAvailable() { return false; }
+#endif
 
-ProcessGroup::ProcessGroup(int rank, int size, std::unique_ptr<Backend> backend, std::chrono::milliseconds timeout)
-    : rank_(rank), size_(size), backend_(std::move(backend)), timeout_(timeout) {}
+ProcessGroup::ProcessGroup(int rank, int size, std::unique_ptr<Backend> backend, std::chrono::milliseconds timeout,
+                           CommunicationBackend kind)
+    : rank_(rank), size_(size), backend_(std::move(backend)), timeout_(timeout), backend_kind_(kind) {}
 
 ProcessGroup::~ProcessGroup() = default;
 
+CommunicationBackend ProcessGroup::resolve(CommunicationBackend backend, const torch::Device& device) {
+  switch (backend) {
+    case CommunicationBackend::Auto:
+      return device.is_cuda() && ncclAvailable() ? CommunicationBackend::Nccl : CommunicationBackend::Gloo;
+    case CommunicationBackend::Gloo: return backend;
+    case CommunicationBackend::Nccl:
+      if (!ncclAvailable())
+        throw InputError("--dist-backend nccl: this fewgrasp was built against a libtorch without NCCL (Debian's is "
+                         "CPU-only); use gloo or auto, or build against a CUDA libtorch (-DTorch_DIR=..., docs/igml.md)");
+      if (!device.is_cuda())
+        throw InputError("--dist-backend nccl: NCCL sums tensors on GPUs, but the policy's device is " + device.str() +
+                         "; use gloo or auto, or set device: cuda");
+      return backend;
+  }
+  return CommunicationBackend::Gloo;
+}
+
 std::unique_ptr<ProcessGroup> ProcessGroup::join(const DistributedEnvironment& e, std::chrono::milliseconds timeout) {
-  if (!e.distributed()) return std::unique_ptr<ProcessGroup>(new ProcessGroup(0, 1, nullptr, timeout));
+  return join(e, timeout, CommunicationBackend::Gloo, torch::Device(torch::kCPU));
+}
+
+std::unique_ptr<ProcessGroup> ProcessGroup::join(const DistributedEnvironment& e, std::chrono::milliseconds timeout,
+                                                 CommunicationBackend requested, const torch::Device& device) {
+  const CommunicationBackend kind = resolve(requested, device);
+  if (!e.distributed()) return std::unique_ptr<ProcessGroup>(new ProcessGroup(0, 1, nullptr, timeout, kind));
   const std::string who = "rank " + std::to_string(e.rank) + " of " + std::to_string(e.world_size);
 #ifdef FEWGRASP_HAVE_GLOO
   auto backend = std::make_unique<Backend>();
@@ -97,6 +158,16 @@ std::unique_ptr<ProcessGroup> ProcessGroup::join(const DistributedEnvironment& e
       o.timeout = timeout;
       backend->store = c10::make_intrusive<c10d::TCPStore>(e.master_addr, o);
     }
+#ifdef FEWGRASP_HAVE_NCCL
+    if (kind == CommunicationBackend::Nccl) {
+      // NCCL finds the others through the same store; each rank sums on its own GPU.
+      auto options = c10d::ProcessGroupNCCL::Options::create();
+      options->timeout = timeout;
+      backend->nccl = c10::make_intrusive<c10d::ProcessGroupNCCL>(backend->store, e.rank, e.world_size, options);
+      backend->buffer_device = device;
+      return std::unique_ptr<ProcessGroup>(new ProcessGroup(e.rank, e.world_size, std::move(backend), timeout, kind));
+    }
+#endif
     auto options = c10d::ProcessGroupGloo::Options::create(timeout);
     const auto ifname = std::getenv("GLOO_SOCKET_IFNAME");
     // Bind where the others can reach this worker: the interface named by GLOO_SOCKET_IFNAME (as
@@ -111,7 +182,7 @@ std::unique_ptr<ProcessGroup> ProcessGroup::join(const DistributedEnvironment& e
     throw DistributedError("distributed training, " + who + ": could not join the others through " + where +
                            " within " + std::to_string(timeout.count() / 1000) + " s: " + firstLine(x));
   }
-  return std::unique_ptr<ProcessGroup>(new ProcessGroup(e.rank, e.world_size, std::move(backend), timeout));
+  return std::unique_ptr<ProcessGroup>(new ProcessGroup(e.rank, e.world_size, std::move(backend), timeout, kind));
 #else
   throw DistributedError("distributed training, " + who +
                          ": this fewgrasp was built without c10d's Gloo backend (CMake found no gloo/ headers; on "
@@ -123,6 +194,37 @@ void ProcessGroup::allReduceSum(std::vector<torch::Tensor>& tensors, const std::
   run(tensors, what, true, 0);
 }
 
+namespace {
+
+/// y = the sum over the ranks of x; its backward sums the incoming gradient over the ranks too
+/// (the derivative of every rank's share of the loss with respect to this rank's x).
+struct DifferentiableSum : public torch::autograd::Function<DifferentiableSum> {
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& x, ProcessGroup* group,
+                               const std::string& what) {
+    // The group outlives the graph (the trainer owns both); kept as an address because saved_data
+    // holds IValues only.
+    ctx->saved_data["group"] = static_cast<std::int64_t>(reinterpret_cast<std::intptr_t>(group));
+    ctx->saved_data["what"] = what;
+    std::vector<torch::Tensor> t{x.detach().clone()};
+    group->allReduceSum(t, what);
+    return t[0];
+  }
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grads) {
+    auto* group = reinterpret_cast<ProcessGroup*>(static_cast<std::intptr_t>(ctx->saved_data["group"].toInt()));
+    std::vector<torch::Tensor> g{grads[0].detach().clone()};
+    group->allReduceSum(g, "gradient of the " + ctx->saved_data["what"].toStringRef());
+    return {g[0], torch::Tensor(), torch::Tensor()};
+  }
+};
+
+}  // namespace
+
+torch::Tensor ProcessGroup::differentiableSum(const torch::Tensor& tensor, const std::string& what) {
+  if (size_ == 1) return tensor;
+  return DifferentiableSum::apply(tensor, this, what);
+}
+
 void ProcessGroup::broadcast(std::vector<torch::Tensor>& tensors, const std::string& what, int root) {
   run(tensors, what, false, root);
 }
@@ -131,27 +233,33 @@ void ProcessGroup::run(std::vector<torch::Tensor>& tensors, const std::string& w
   if (size_ == 1 || tensors.empty()) return;
   torch::NoGradGuard no_grad;
   const auto t0 = std::chrono::steady_clock::now();
-  // One flat buffer on the CPU: one round trip, and Gloo's CPU path serves tensors of any device.
-  std::vector<torch::Tensor> flat_parts;
+  // One flat buffer: one round trip. With Gloo it is on the CPU, whose path serves tensors of
+  // any device; with NCCL on this worker's GPU. Float64 stays float64 (batch statistics), the
+  // rest travels as float32.
+  bool all_double = true;
   for (const auto& t : tensors) {
     if (!t.defined()) throw UsageError("ProcessGroup: undefined tensor in " + what);
-    flat_parts.push_back(t.detach().reshape({-1}).to(torch::kCPU, torch::kFloat32));
+    all_double = all_double && t.scalar_type() == torch::kFloat64;
   }
+  const auto dtype = all_double ? torch::kFloat64 : torch::kFloat32;
+  std::vector<torch::Tensor> flat_parts;
+  for (const auto& t : tensors) flat_parts.push_back(t.detach().reshape({-1}).to(backend_->buffer_device, dtype));
   std::vector<torch::Tensor> buffer{torch::cat(flat_parts)};
 #ifdef FEWGRASP_HAVE_GLOO
   try {
     c10::intrusive_ptr<c10d::Work> work;
-    if (reduce) {
-      c10d::AllreduceOptions o;
-      o.reduceOp = c10d::ReduceOp::SUM;
-      o.timeout = timeout_;
-      work = backend_->gloo->allreduce(buffer, o);
-    } else {
-      c10d::BroadcastOptions o;
-      o.rootRank = root;
-      o.timeout = timeout_;
-      work = backend_->gloo->broadcast(buffer, o);
-    }
+    c10d::AllreduceOptions sum;
+    sum.reduceOp = c10d::ReduceOp::SUM;
+    sum.timeout = timeout_;
+    c10d::BroadcastOptions from;
+    from.rootRank = root;
+    from.timeout = timeout_;
+#ifdef FEWGRASP_HAVE_NCCL
+    if (backend_->nccl)
+      work = reduce ? backend_->nccl->allreduce(buffer, sum) : backend_->nccl->broadcast(buffer, from);
+    else
+#endif
+      work = reduce ? backend_->gloo->allreduce(buffer, sum) : backend_->gloo->broadcast(buffer, from);
     work->wait(timeout_);
   } catch (const std::exception& x) {
     throw DistributedError("distributed training, rank " + std::to_string(rank_) + " of " + std::to_string(size_) + ": " +

@@ -1,8 +1,20 @@
 #include "grconvnet_network.h"
 
+#include <ATen/CPUGeneratorImpl.h>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/learning/distributed_batch_norm.h"
+
 namespace fewgrasp::grconvnet {
 
 namespace nn = torch::nn;
+
+namespace {
+torch::Tensor normaliseWith(learning::ProcessGroup* group, nn::BatchNorm2d& bn, const torch::Tensor& x,
+                            const char* name) {
+  return group ? learning::distributedBatchNorm(*bn, x, *group, name) : bn(x);
+}
+}  // namespace
 
 ResidualBlockImpl::ResidualBlockImpl(int c) {
   conv1_ = register_module("conv1", nn::Conv2d(nn::Conv2dOptions(c, c, 3).padding(1)));
@@ -12,8 +24,8 @@ ResidualBlockImpl::ResidualBlockImpl(int c) {
 }
 
 torch::Tensor ResidualBlockImpl::forward(const torch::Tensor& x) {
-  torch::Tensor y = torch::relu(bn1_(conv1_(x)));
-  return bn2_(conv2_(y)) + x;
+  torch::Tensor y = torch::relu(normaliseWith(group_, bn1_, conv1_(x), "residual bn1"));
+  return normaliseWith(group_, bn2_, conv2_(y), "residual bn2") + x;
 }
 
 NetworkImpl::NetworkImpl(const NetworkOptions& o) : options_(o) {
@@ -42,15 +54,42 @@ NetworkImpl::NetworkImpl(const NetworkOptions& o) : options_(o) {
   dropout_ = register_module("dropout", nn::Dropout(nn::DropoutOptions(o.dropout)));
 }
 
+void NetworkImpl::setBatchStatisticsGroup(learning::ProcessGroup* group) {
+  group_ = group;
+  for (const auto& block : residuals_->children())
+    if (auto* r = dynamic_cast<ResidualBlockImpl*>(block.get())) r->setBatchStatisticsGroup(group);
+}
+
+torch::Tensor NetworkImpl::normalise(nn::BatchNorm2d& bn, const torch::Tensor& x, const char* name) {
+  return normaliseWith(group_, bn, x, name);
+}
+
+torch::Tensor NetworkImpl::seededDropoutMasks(const torch::Tensor& x) const {
+  if (std::int64_t(dropout_seeds_.size()) != x.size(0))
+    throw UsageError("grconvnet: " + std::to_string(dropout_seeds_.size()) + " dropout seeds for a batch of " +
+                     std::to_string(x.size(0)) + " rows");
+  const double keep = 1.0 - options_.dropout;
+  std::vector<torch::Tensor> rows;
+  for (const std::uint64_t seed : dropout_seeds_) {
+    auto generator = at::make_generator<at::CPUGeneratorImpl>(seed);
+    rows.push_back(torch::empty({4, x.size(1), x.size(2), x.size(3)}).bernoulli_(keep, generator));
+  }
+  return (torch::stack(rows, 1) / keep).to(x.device());
+}
+
 NetworkOutput NetworkImpl::forward(const torch::Tensor& input) {
-  torch::Tensor x = torch::relu(bn1_(conv1_(input)));
-  x = torch::relu(bn2_(conv2_(x)));
-  x = torch::relu(bn3_(conv3_(x)));
+  torch::Tensor x = torch::relu(normalise(bn1_, conv1_(input), "bn1"));
+  x = torch::relu(normalise(bn2_, conv2_(x), "bn2"));
+  x = torch::relu(normalise(bn3_, conv3_(x), "bn3"));
   x = residuals_->forward(x);
-  x = torch::relu(bn4_(conv4_(x)));
-  x = torch::relu(bn5_(conv5_(x)));
+  x = torch::relu(normalise(bn4_, conv4_(x), "bn4"));
+  x = torch::relu(normalise(bn5_, conv5_(x), "bn5"));
   x = conv6_(x);
   // One dropout per head, as in the original (each head sees its own mask).
+  if (is_training() && options_.dropout > 0 && !dropout_seeds_.empty()) {
+    const torch::Tensor masks = seededDropoutMasks(x);
+    return {quality_(x * masks[0]), cos_(x * masks[1]), sin_(x * masks[2]), width_(x * masks[3])};
+  }
   return {quality_(dropout_(x)), cos_(dropout_(x)), sin_(dropout_(x)), width_(dropout_(x))};
 }
 

@@ -1,7 +1,14 @@
 #pragma once
 /// @file GR-ConvNet3 (Kumra et al. 2020): a generative residual network predicting, per
 /// pixel, grasp quality, cos 2θ, sin 2θ and opening width.
+#include <cstdint>
+#include <vector>
+
 #include <torch/torch.h>
+
+namespace fewgrasp::learning {
+class ProcessGroup;  // learning/distributed.h
+}  // namespace fewgrasp::learning
 
 namespace fewgrasp::grconvnet {
 
@@ -13,12 +20,17 @@ struct NetworkOptions {
 };
 
 /// conv3x3-BN-ReLU-conv3x3-BN plus the identity skip, as in GR-ConvNet's residual blocks.
+/// With a batch statistics group set, its batch norms use the statistics of the whole batch
+/// shared over the group's workers (learning/distributed_batch_norm.h).
 class ResidualBlockImpl : public torch::nn::Module {
  public:
   explicit ResidualBlockImpl(int channels);
   torch::Tensor forward(const torch::Tensor& x);
+  /// The workers whose rows make up the batch (nullptr: this process's rows alone).
+  void setBatchStatisticsGroup(learning::ProcessGroup* group) { group_ = group; }
 
  private:
+  learning::ProcessGroup* group_ = nullptr;
   torch::nn::Conv2d conv1_{nullptr}, conv2_{nullptr};
   torch::nn::BatchNorm2d bn1_{nullptr}, bn2_{nullptr};
 };
@@ -37,8 +49,26 @@ class NetworkImpl : public torch::nn::Module {
   NetworkOutput forward(const torch::Tensor& x);
   const NetworkOptions& options() const { return options_; }
 
+  /// Data-parallel training: the batch norms take the statistics of the rows of every worker of
+  /// `group` (nullptr: of this forward call's rows, torch's batch norm). The group must outlive
+  /// the forward and backward passes that use it.
+  void setBatchStatisticsGroup(learning::ProcessGroup* group);
+  /// Training: the dropout masks of the next forward calls' rows drawn from these seeds, one a
+  /// row (each row's four head masks from its own generator), so that a row's masks do not
+  /// depend on which worker holds it or what else is in the batch. Empty (the default): torch's
+  /// dropout on the global generator.
+  void setDropoutSeeds(std::vector<std::uint64_t> row_seeds) { dropout_seeds_ = std::move(row_seeds); }
+
  private:
+  /// bn(x), or with a batch statistics group its distributed form.
+  torch::Tensor normalise(torch::nn::BatchNorm2d& bn, const torch::Tensor& x, const char* name);
+  /// The four heads' dropout masks for `x` [N, C, H, W] from dropout_seeds_: [4, N, C, H, W],
+  /// kept values scaled by 1 / (1 - p) as torch's dropout does.
+  torch::Tensor seededDropoutMasks(const torch::Tensor& x) const;
+
   NetworkOptions options_;
+  learning::ProcessGroup* group_ = nullptr;
+  std::vector<std::uint64_t> dropout_seeds_;
   torch::nn::Conv2d conv1_{nullptr}, conv2_{nullptr}, conv3_{nullptr};
   torch::nn::BatchNorm2d bn1_{nullptr}, bn2_{nullptr}, bn3_{nullptr}, bn4_{nullptr}, bn5_{nullptr};
   torch::nn::Sequential residuals_{nullptr};

@@ -10,6 +10,7 @@
 #include "fewgrasp/core/progress.h"
 #include "fewgrasp/core/random.h"
 #include "fewgrasp/dataset/augmentation.h"
+#include "fewgrasp/learning/device.h"
 #include "fewgrasp/learning/distributed.h"
 #include "fewgrasp/learning/loss_curve.h"
 #include "fewgrasp/learning/seed.h"
@@ -52,17 +53,49 @@ learning::NamedTensors adamState(torch::optim::Adam& adam, GrConvNetPolicy& poli
   return out;
 }
 
+/// The rows [first, first + count) of a batch of `batch` images that worker `rank` of `size`
+/// takes: contiguous shares differing by at most one image.
+struct BatchShare {
+  int first = 0, count = 0;
+  BatchShare(int batch, int rank, int size)
+      : first(int(std::int64_t(batch) * rank / size)), count(int(std::int64_t(batch) * (rank + 1) / size) - first) {}
+};
+
+/// Leaves the network's distributed batch norm and seeded dropout switched on for the run only.
+struct DataParallelScope {
+  Network& net;
+  ~DataParallelScope() {
+    net->setBatchStatisticsGroup(nullptr);
+    net->setDropoutSeeds({});
+  }
+};
+
 }  // namespace
 
 TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
-  // Each worker would train alone and all would write the same files: refuse rather than do that.
-  if (const auto env = learning::DistributedEnvironment::fromEnvironment(); env.distributed())
-    throw InputError(request.config_file.string() + ": grconvnet trains in one process only (WORLD_SIZE = " +
-                     std::to_string(env.world_size) + "); its batch norm would need statistics synchronised "
-                     "across workers (docs/igml.md, \"Several processes\")");
   const TrainOptions o = TrainOptions::from(request.params, request.config_file.string());
   learning::setTorchThreads(request.threads);
   const auto start = std::chrono::steady_clock::now();
+  // Several processes (fewgrasp train --nproc N, torchrun, Slurm): each loads and trains a share
+  // of every batch's images, the batch norms use the whole batch's statistics, the gradients are
+  // summed, rank 0 writes (docs/baselines.md, "Several processes").
+  const auto env = learning::DistributedEnvironment::fromEnvironment();
+  const torch::Device device = learning::deviceForLocalRank(device_, env.local_rank);
+  if (device != device_) {
+    device_ = device;
+    net_->to(device_);
+  }
+  const auto group = learning::ProcessGroup::join(
+      env, std::chrono::milliseconds(std::int64_t(1000 * request.distributed_timeout_s)),
+      learning::parseCommunicationBackend(request.distributed_backend, "--dist-backend"), device_);
+  const bool writer = group->rank() == 0;
+  if (o.batch_size < group->size())
+    throw InputError(request.config_file.string() + ": training.batch_size = " + std::to_string(o.batch_size) +
+                     " with " + std::to_string(group->size()) +
+                     " workers: expected at least one image per worker (batch_size >= the number of workers)");
+  const BatchShare share(o.batch_size, group->rank(), group->size());
+  net_->setBatchStatisticsGroup(group.get());
+  const DataParallelScope scope{net_};
   const dataset::Dataset data = dataset::Dataset::open(o.dataset);
 
   std::vector<const dataset::Example*> pool, validation_pool;
@@ -123,6 +156,24 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
     }
     spdlog::info("grconvnet: resumed from {} at step {}", last.string(), step);
   }
+  if (group->size() > 1) {
+    // Every worker resumed from last.pt of the same output folder; one that read another (or
+    // none: no shared file system) would train from other weights. Then all take rank 0's
+    // weights, batch norm statistics and Adam moments.
+    std::vector<torch::Tensor> at_step{torch::full({1}, double(step))};
+    group->broadcast(at_step, "resume step");
+    if (std::size_t(at_step[0].item<double>()) != step)
+      throw InputError(request.output_dir.string() + ": rank " + std::to_string(group->rank()) + " resumes at step " +
+                       std::to_string(step) + " but rank 0 at step " +
+                       std::to_string(std::size_t(at_step[0].item<double>())) +
+                       ": every worker must see the same output folder (a shared file system)");
+    std::vector<torch::Tensor> state;
+    for (auto& [name, t] : stateTensors()) state.push_back(t);
+    for (auto& [name, t] : adamState(adam, *this, true)) state.push_back(t);
+    group->broadcast(state, "weights and optimiser state");
+    if (step > 0)
+      for (auto& [k, st] : adam.state()) static_cast<torch::optim::AdamParamState&>(*st).step(int64_t(step));
+  }
 
   const dataset::Augmenter augmenter{dataset::AugmentationOptions{}};
   TargetOptions targets;
@@ -140,6 +191,7 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
   std::size_t saved_step = step;  // step of the last checkpoint on disk
   std::filesystem::path saved_path = step > 0 ? last : std::filesystem::path();
   const auto save = [&](const std::filesystem::path& file, bool with_optimiser) {
+    if (!writer) return;
     meta["step"] = std::to_string(step);
     // Adam's moments travel in last.pt so that resume continues the optimiser; final.pt is
     // what ships, so it holds the weights only (a third of the size).
@@ -152,55 +204,101 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
   const std::size_t this_run = request.max_steps ? std::min(target_steps - std::min(step, target_steps),
                                                             request.max_steps)
                                                  : target_steps - std::min(step, target_steps);
+  // Validation is shared out too: example i to worker i mod N, the successes summed.
+  std::vector<dataset::ExampleData> my_validation;
+  for (std::size_t i = 0; i < validation.size(); ++i)
+    if (int(i % std::size_t(group->size())) == group->rank()) my_validation.push_back(validation[i]);
+  const auto validate = [&] {
+    const double mine = indiscriminateSuccess(*this, my_validation, with_good);
+    std::vector<torch::Tensor> counts{torch::tensor({mine * double(my_validation.size()), double(validation.size())})};
+    group->allReduceSum(counts, "validation counts at step " + std::to_string(step));
+    return validation.empty() ? 0.0 : counts[0][0].item<double>() / double(validation.size());
+  };
+
+  const std::size_t first_step = step;
   Progress progress("grconvnet train", this_run);
   double running = std::numeric_limits<double>::quiet_NaN();
   std::string last_message;
+  const auto loop_start = std::chrono::steady_clock::now();
   for (std::size_t done = 0; done < this_run; ++done) {
     const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 60;
-    if (o.time_limit_minutes > 0 && minutes >= o.time_limit_minutes) {
+    // Every worker stops at the same step: rank 0's clock decides.
+    std::vector<torch::Tensor> out_of_time{torch::full({1}, o.time_limit_minutes > 0 && minutes >= o.time_limit_minutes ? 1.0 : 0.0)};
+    if (o.time_limit_minutes > 0) group->broadcast(out_of_time, "time limit check of step " + std::to_string(step + 1));
+    if (out_of_time[0].item<double>() > 0) {
       spdlog::info("grconvnet: time limit of {} min reached at step {}", o.time_limit_minutes, step);
       break;
     }
-    // The examples of a step depend only on the seed and the step number, so resuming
-    // continues the same sequence.
-    Rng rng = Rng(request.seed).fork(1000 + step);
+    // The examples of a step depend only on the seed, the step number and their place in the
+    // batch (each its own random stream, the first the step's), so resuming continues the same
+    // sequence and a worker makes its share of the batch alone.
+    const Rng step_rng = Rng(request.seed).fork(1000 + step);
+    const Rng dropout_rng = Rng(request.seed).fork(3).fork(step);
     std::vector<dataset::ExampleData> batch;
-    for (int i = 0; i < o.batch_size; ++i) {
+    std::vector<std::uint64_t> dropout_seeds;
+    for (int i = share.first; i < share.first + share.count; ++i) {
+      Rng rng = i == 0 ? step_rng : step_rng.fork(std::uint64_t(i));
       dataset::ExampleData e = pool[std::size_t(rng.integer(0, std::int64_t(pool.size()) - 1))]->load(data.camera());
       batch.push_back(o.augment ? augmenter.apply(e, rng) : std::move(e));
+      dropout_seeds.push_back(dropout_rng.fork(std::uint64_t(i)).next());
     }
     const Batch b = makeBatch(batch, input_size_, targets, with_good);
     net_->train();
-    for (auto& group : adam.param_groups())
-      static_cast<torch::optim::AdamOptions&>(group.options()).lr(o.learning_rate.at(step));
+    net_->setDropoutSeeds(dropout_seeds);
+    for (auto& param_group : adam.param_groups())
+      static_cast<torch::optim::AdamOptions&>(param_group.options()).lr(o.learning_rate.at(step));
     adam.zero_grad();
-    torch::Tensor loss = trainingLoss(net_->forward(b.inputs.to(device_)), b.targets.to(device_));
-    // Stop before a non-finite value reaches the weights: last.pt keeps the last finite step.
-    learning::requireFiniteLoss(loss.item<double>(), "the training loss", step + 1, saved_path, saved_step);
+    // The loss is a mean over the batch's pixels: this worker's mean weighted by its share, so
+    // that the sum over the workers is the whole batch's mean and its gradient.
+    torch::Tensor loss = trainingLoss(net_->forward(b.inputs.to(device_)), b.targets.to(device_)) *
+                         (double(share.count) / double(o.batch_size));
     loss.backward();
     std::vector<torch::Tensor> grads;
-    for (const auto& p : net_->parameters()) grads.push_back(p.grad());
+    for (const auto& p : net_->parameters()) {
+      if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
+      grads.push_back(p.grad());
+    }
+    double l = loss.item<double>();
+    if (group->size() > 1) {
+      std::vector<torch::Tensor> sums = grads;
+      sums.push_back(torch::full({1}, l));
+      group->allReduceSum(sums, "gradient of step " + std::to_string(step + 1));
+      l = sums.back().item<double>();
+    }
+    // Stop before a non-finite value reaches the weights: last.pt keeps the last finite step.
+    // Checked on the sums, so that every worker sees the same values and stops at the same step.
+    learning::requireFiniteLoss(l, "the training loss", step + 1, saved_path, saved_step);
     learning::requireFiniteGradients(grads, step + 1, saved_path, saved_step);
     adam.step();
     ++step;
-    const double l = loss.item<double>();
     running = std::isnan(running) ? l : 0.9 * running + 0.1 * l;
     double val = std::numeric_limits<double>::quiet_NaN();
     if (o.validate_every > 0 && (step % std::size_t(o.validate_every) == 0 || done + 1 == this_run)) {
-      val = indiscriminateSuccess(*this, validation, with_good);
+      val = validate();
       last_message = "validation success " + fmt(100 * val, 3) + "% on " + std::to_string(validation.size()) +
                      " held-out examples at step " + std::to_string(step);
       spdlog::info("grconvnet: {}", last_message);
     }
     curve.add(double(step), {l, val});
-    progress.update(done + 1, "loss " + fmt(running));
+    if (writer) progress.update(done + 1, "loss " + fmt(running));
     if (step % std::size_t(o.checkpoint_every) == 0) {
       save(last, true);
       saved_step = step;
       saved_path = last;
     }
   }
-  progress.finish("loss " + fmt(running));
+  if (writer) progress.finish("loss " + fmt(running));
+  if (step > first_step) {
+    const double n = double(step - first_step);
+    const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count() / n;
+    spdlog::info("grconvnet: {:.0f} ms a step ({:.3f} steps/s), {} images a step over {} worker(s)", 1000.0 * per_step,
+                 1.0 / per_step, o.batch_size, group->size());
+    if (group->size() > 1)
+      spdlog::info("rank {} of {}: {:.1f} ms a step in collectives (batch statistics, gradient sums, waiting for the "
+                   "others; {} backend)",
+                   group->rank(), group->size(), 1000.0 * group->communicationSeconds() / n,
+                   learning::toString(group->backend()));
+  }
   net_->eval();
   save(last, true);
   save(final_file, false);

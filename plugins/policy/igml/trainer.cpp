@@ -232,10 +232,11 @@ TrainingSummary IgmlPolicy::train(const TrainingRequest& request) {
   // Several processes (fewgrasp train --nproc N, torchrun, Slurm): each makes and trains a share
   // of every meta-batch's tasks, the meta-gradients are summed, rank 0 writes (docs/igml.md).
   const auto env = learning::DistributedEnvironment::fromEnvironment();
-  const auto group = learning::ProcessGroup::join(
-      env, std::chrono::milliseconds(std::int64_t(1000 * request.distributed_timeout_s)));
-  const bool writer = group->rank() == 0;
   device_ = learning::deviceForLocalRank(device_, env.local_rank);
+  const auto group = learning::ProcessGroup::join(
+      env, std::chrono::milliseconds(std::int64_t(1000 * request.distributed_timeout_s)),
+      learning::parseCommunicationBackend(request.distributed_backend, "--dist-backend"), device_);
+  const bool writer = group->rank() == 0;
 
   const dataset::Dataset ds = dataset::Dataset::open(p.path("dataset"));
   if (!ds.hasSplit("train")) throw InputError(p.path("dataset").string() + ": dataset has no train split");

@@ -30,6 +30,9 @@ struct TrainingRequest {
   /// Multi-process runs (RANK, WORLD_SIZE, ... in the environment): how long a worker waits for
   /// the others at the rendezvous and in each collective before it stops with an error.
   double distributed_timeout_s = 300;
+  /// Which c10d backend sums over the workers: "auto" (NCCL for a GPU device where it is built
+  /// in, else Gloo), "gloo" or "nccl" (learning/distributed.h).
+  std::string distributed_backend = "auto";
 };
 
 /// What a finished (or stopped) training run produced.
