@@ -60,6 +60,16 @@ void NetworkImpl::setBatchStatisticsGroup(learning::ProcessGroup* group) {
     if (auto* r = dynamic_cast<ResidualBlockImpl*>(block.get())) r->setBatchStatisticsGroup(group);
 }
 
+std::vector<torch::Tensor> NetworkImpl::biasesBeforeBatchNorm() const {
+  std::vector<torch::Tensor> out{conv1_->bias, conv2_->bias, conv3_->bias};
+  for (const auto& block : residuals_->children())
+    if (const auto* r = dynamic_cast<const ResidualBlockImpl*>(block.get()))
+      for (const torch::Tensor& b : r->biasesBeforeBatchNorm()) out.push_back(b);
+  out.push_back(conv4_->bias);
+  out.push_back(conv5_->bias);
+  return out;
+}
+
 torch::Tensor NetworkImpl::normalise(nn::BatchNorm2d& bn, const torch::Tensor& x, const char* name) {
   return normaliseWith(group_, bn, x, name);
 }

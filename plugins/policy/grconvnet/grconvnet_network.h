@@ -28,6 +28,8 @@ class ResidualBlockImpl : public torch::nn::Module {
   torch::Tensor forward(const torch::Tensor& x);
   /// The workers whose rows make up the batch (nullptr: this process's rows alone).
   void setBatchStatisticsGroup(learning::ProcessGroup* group) { group_ = group; }
+  /// The biases of its two convolutions, each followed by a batch norm.
+  std::vector<torch::Tensor> biasesBeforeBatchNorm() const { return {conv1_->bias, conv2_->bias}; }
 
  private:
   learning::ProcessGroup* group_ = nullptr;
@@ -58,6 +60,11 @@ class NetworkImpl : public torch::nn::Module {
   /// depend on which worker holds it or what else is in the batch. Empty (the default): torch's
   /// dropout on the global generator.
   void setDropoutSeeds(std::vector<std::uint64_t> row_seeds) { dropout_seeds_ = std::move(row_seeds); }
+  /// The biases of the convolutions that feed a batch norm. In training mode the norm subtracts
+  /// the batch mean, so their exact gradient is zero; what backward computes is rounding noise,
+  /// which Adam (dividing by the gradient's own size) turns into steps of the full learning rate
+  /// in a direction that changes with how the batch is split. The trainer zeroes it.
+  std::vector<torch::Tensor> biasesBeforeBatchNorm() const;
 
  private:
   /// bn(x), or with a batch statistics group its distributed form.

@@ -253,6 +253,9 @@ TrainingSummary GrConvNetPolicy::train(const TrainingRequest& request) {
     torch::Tensor loss = trainingLoss(net_->forward(b.inputs.to(device_)), b.targets.to(device_)) *
                          (double(share.count) / double(o.batch_size));
     loss.backward();
+    // Exactly zero in theory, rounding noise in practice (Network::biasesBeforeBatchNorm).
+    for (const torch::Tensor& b : net_->biasesBeforeBatchNorm())
+      if (b.grad().defined()) b.mutable_grad().zero_();
     std::vector<torch::Tensor> grads;
     for (const auto& p : net_->parameters()) {
       if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);

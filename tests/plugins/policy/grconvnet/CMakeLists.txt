@@ -6,3 +6,7 @@ fewgrasp_add_test(test_grconvnet SOURCES
   ${_src}/grconvnet_training.cpp ${_src}/grconvnet_train_loop.cpp ${_peaks}/quality_peaks_decoder.cpp
   LIBRARIES fewgrasp_learning opencv::imgproc)
 target_include_directories(test_grconvnet PRIVATE ${_src} ${_peaks})
+# Several worker processes of `fewgrasp train` on localhost (c10d Gloo): the program and the
+# plugin must be built.
+fewgrasp_add_test(test_grconvnet_distributed SOURCES grconvnet_distributed_test.cpp LIBRARIES fewgrasp_learning)
+add_dependencies(test_grconvnet_distributed fewgrasp_cli grconvnet)
