@@ -108,10 +108,14 @@ TEST(GrConvNetDistributed, TwoWorkersWithABatchOf2BTrainTheWeightsOfOneProcessWi
   train(cfg, root() / "one");
   train(cfg, root() / "two", {"--nproc", "2"});
   const auto one = stateOf(root() / "one" / "final.pt"), two = stateOf(root() / "two" / "final.pt");
-  EXPECT_LT(maxDifference(one, two), 1e-5);
-  // The comparison can fail: half the batch (what each worker alone sees) trains other weights.
+  // 1e-4, not IGML's 1e-5: the sums over two workers round differently from one sum, and Adam
+  // divides each component by its own size, so a component whose gradient is near zero moves
+  // by a different part of the learning rate (measured: 2.5e-5, in residuals.3.conv1.weight).
+  EXPECT_LT(maxDifference(one, two), 1e-4);
+  // The comparison can fail: half the batch (what each worker alone sees) trains other weights
+  // (measured: 0.07 in a running variance).
   train(config("batch2", 2, 3, 3), root() / "half");
-  EXPECT_GT(maxDifference(one, stateOf(root() / "half" / "final.pt")), 1e-4);
+  EXPECT_GT(maxDifference(one, stateOf(root() / "half" / "final.pt")), 1e-3);
   // Only rank 0 reports, and both runs judge the same validation examples alike.
   const std::string log = fileText(root() / "two.log");
   EXPECT_EQ(log.find("trained 'grconvnet'"), log.rfind("trained 'grconvnet'")) << log;
