@@ -3,7 +3,7 @@
 # (re-run cmake). Areas are listed explicitly so a reader sees what the library holds.
 set(FEWGRASP_CORE_AREAS
   core plugin pipeline policy decoder executor scene planning
-  world dataset evaluation robot collision execution)
+  world dataset evaluation robot collision execution physics)
 set(_core_sources)
 foreach(area IN LISTS FEWGRASP_CORE_AREAS)
   file(GLOB _s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
@@ -18,7 +18,7 @@ target_include_directories(fewgrasp PUBLIC
 target_link_libraries(fewgrasp
   PUBLIC Eigen3::Eigen opencv::core opencv::imgproc yaml-cpp spdlog::spdlog fmt::fmt
          fcl ompl::ompl urdfdom::urdfdom_all Boost::filesystem Boost::serialization Boost::system
-  PRIVATE opencv::imgcodecs opencv::features2d ${CMAKE_DL_LIBS} Threads::Threads fewgrasp_warnings)
+  PRIVATE opencv::imgcodecs opencv::features2d mujoco::mujoco ${CMAKE_DL_LIBS} Threads::Threads fewgrasp_warnings)
 target_compile_definitions(fewgrasp PRIVATE
   FEWGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(fewgrasp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -19,6 +19,7 @@ PACKAGES=(
   libgloo-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libspdlog-dev libfmt-dev
+  libmujoco-dev
 )
 
 missing=()

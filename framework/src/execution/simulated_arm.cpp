@@ -111,7 +111,16 @@ void InsertSearch::validate() const {
   need(std::isfinite(max_radius_m) && max_radius_m >= 0, "max_radius_m", max_radius_m, "a radius >= 0");
 }
 
-SimulatedArm::SimulatedArm(GripperModel gripper) : gripper_(gripper) { gripper_.validate(); }
+SimulatedArm::SimulatedArm(GripperModel gripper) : SimulatedArm(gripper, nullptr) {}
+
+SimulatedArm::SimulatedArm(GripperModel gripper, std::shared_ptr<GraspEvaluator> evaluator)
+    : gripper_(gripper), evaluator_(evaluator ? std::move(evaluator) : std::make_shared<RuleGraspEvaluator>()) {
+  gripper_.validate();
+}
+
+GraspOutcome SimulatedArm::preview(const world::Scene& scene, const InstanceGrasp& g) const {
+  return evaluator_->evaluate(scene, gripper_, g);
+}
 
 const HeldObject& SimulatedArm::held() const {
   if (!held_) throw UsageError("SimulatedArm::held: the gripper holds nothing");
@@ -120,7 +129,7 @@ const HeldObject& SimulatedArm::held() const {
 
 GraspOutcome SimulatedArm::grasp(world::Scene& scene, const InstanceGrasp& g) {
   if (held_) throw UsageError("SimulatedArm::grasp: already holding " + held_->model->id);
-  GraspOutcome o = evaluateGrasp(scene, gripper_, g);
+  GraspOutcome o = evaluator_->evaluate(scene, gripper_, g);
   if (o.held()) {
     const auto& obj = scene.objects[std::size_t(o.object)];
     // The fingers close symmetrically: the object is pushed until its grasped section is

@@ -11,6 +11,7 @@
 #include "fewgrasp/execution/frames.h"
 #include "fewgrasp/execution/grasp_candidates.h"
 #include "fewgrasp/execution/grasp_command_params.h"
+#include "fewgrasp/physics/physics_choice.h"
 #include "fewgrasp/execution/in_hand_estimate.h"
 
 namespace fewgrasp::insertion {
@@ -46,6 +47,7 @@ plugin::ParamSchema InsertionExecutor::schema() {
       .range(0.5, 100.0);
   s.integer("frames", 2, "PNG frames written per episode (0 = none)").range(0, 10);
   addGraspCommandParams(s);
+  physics::addPhysicsParam(s);
   return s;
 }
 
@@ -64,6 +66,7 @@ InsertionExecutor::InsertionExecutor(const plugin::Params& p)
   pose_options_.min_elongation = p.get<double>("min_elongation");
   pose_options_.max_axis_disagreement_deg = p.get<double>("max_axis_disagreement_deg");
   readGraspCommandParams(p, gripper_, command_);
+  physics_ = physics::graspEvaluatorFrom(p);
 }
 
 EpisodeResult InsertionExecutor::run(ExecutionContext& ctx) {
@@ -174,7 +177,7 @@ EpisodeResult InsertionExecutor::attempt(ExecutionContext& ctx) {
   drawGrasp(pic, chosen.pixel, kColourInfo, fmt::format("{:.2f}", g->pixel.score));
   if (chosen.second_point_px) drawMarker(pic, *chosen.second_point_px, kColourInfo, "p2 (tip)");
 
-  SimulatedArm arm(gripper_);
+  SimulatedArm arm(gripper_, physics_);
   const GraspOutcome out = arm.grasp(w.scene(), *cmd);
   figure("seen", pic, toString(out.status), 0);
   if (!out.held()) return fail("grasp_" + toString(out.status), toString(out.status) + ": " + out.reason);

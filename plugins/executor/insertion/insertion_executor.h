@@ -1,6 +1,7 @@
 #pragma once
 /// @file `insertion`: grasp a peg and insert it into a hole (paper §IV-F, insertion task).
 #include "fewgrasp/execution/grasp_command.h"
+#include "fewgrasp/execution/grasp_evaluator.h"
 #include "fewgrasp/execution/gripper.h"
 #include "fewgrasp/execution/pose_refinement.h"
 #include "fewgrasp/execution/pose_run_log.h"
@@ -31,6 +32,7 @@ class InsertionExecutor : public Executor {
   execution::InsertSearch search_;
   execution::PoseRefinementOptions pose_options_;
   execution::GripperModel gripper_;
+  std::shared_ptr<execution::GraspEvaluator> physics_;  ///< decides grasp outcomes (the `physics` parameter)
   execution::CommandOptions command_;
   execution::PoseRunLog log_{"insertion"};
 };

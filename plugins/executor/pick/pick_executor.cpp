@@ -17,6 +17,7 @@
 #include "fewgrasp/execution/depth_search.h"
 #include "fewgrasp/execution/episode.h"
 #include "fewgrasp/execution/grasp_command_params.h"
+#include "fewgrasp/physics/physics_choice.h"
 #include "fewgrasp/execution/frames.h"
 #include "fewgrasp/execution/grasp_outcome.h"
 #include "fewgrasp/execution/held_footprint.h"
@@ -66,6 +67,7 @@ plugin::ParamSchema PickExecutor::schema() {
       .atLeast(0.0);
   s.integer("frames", 6, "PNG frames written per episode at most (0 = none)").range(0, 1000);
   addGraspCommandParams(s);
+  physics::addPhysicsParam(s);
   return s;
 }
 
@@ -85,6 +87,7 @@ PickExecutor::PickExecutor(const plugin::Params& p)
   if (place_ == PlaceMode::Container && container_branch_ == branch_)
     throw InputError(fmt::format("pick: container_branch = branch = {}; the container needs its own branch", branch_));
   readGraspCommandParams(p, gripper_, command_);
+  physics_ = physics::graspEvaluatorFrom(p);
   feasibility_.max_candidates = p.get<int>("max_candidates");
   feasibility_.check_fingers = p.get<bool>("check_fingers");
   feasibility_.refine = p.get<bool>("refine");
@@ -322,9 +325,9 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
                                               chosen.refinement ? ", " + chosen.refinement->describe() : "");
 
     ++tally.attempts;
-    // Whether the object about to be lifted already lies in the container (the outcome model
+    // Whether the object about to be lifted already lies in the container (the grasp physics
     // is deterministic, so evaluating first names the object the arm will lift).
-    const bool from_container = insideContainer(evaluateGrasp(w.scene(), gripper_, *cmd).object);
+    const bool from_container = insideContainer(arm.preview(w.scene(), *cmd).object);
     const GraspOutcome out = arm.grasp(w.scene(), *cmd);
     ++tally.outcomes[toString(out.status)];
     if (!out.held()) {
@@ -378,7 +381,7 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
 
 EpisodeResult PickExecutor::run(ExecutionContext& ctx) {
   world::SyntheticEnvironment& w = syntheticWorld(ctx.environment, "pick");
-  SimulatedArm arm(gripper_);
+  SimulatedArm arm(gripper_, physics_);
   // An episode may ask for several targets in a predefined order (pick and place 2): the
   // policy adapts to each in turn, and lifting a target out of its turn is a false pick.
   EpisodeTally tally;

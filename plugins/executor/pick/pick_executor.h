@@ -4,6 +4,7 @@
 #include <string>
 
 #include "fewgrasp/execution/candidate_search.h"
+#include "fewgrasp/execution/grasp_evaluator.h"
 #include "fewgrasp/execution/grasp_command.h"
 #include "fewgrasp/execution/gripper.h"
 #include "fewgrasp/execution/simulated_arm.h"
@@ -60,6 +61,7 @@ class PickExecutor : public Executor {
   TargetRule rule_;
   Eigen::Vector2d bin_xy_;
   execution::GripperModel gripper_;
+  std::shared_ptr<execution::GraspEvaluator> physics_;  ///< decides grasp outcomes (the `physics` parameter)
   execution::CommandOptions command_;
   execution::FeasibilityOptions feasibility_;
   // Totals over the episodes of a run, for the running precision and recall.

@@ -10,6 +10,7 @@
 #include "fewgrasp/execution/frames.h"
 #include "fewgrasp/execution/grasp_candidates.h"
 #include "fewgrasp/execution/grasp_command_params.h"
+#include "fewgrasp/physics/physics_choice.h"
 #include "fewgrasp/execution/simulated_arm.h"
 #include "fewgrasp/execution/standing.h"
 
@@ -44,6 +45,7 @@ plugin::ParamSchema UprightPlaceExecutor::schema() {
   s.integer("frames", 2, "PNG frames written per attempt: the grasp (with p2 marked), the result (0 = none)")
       .range(0, 10);
   addGraspCommandParams(s);
+  physics::addPhysicsParam(s);
   return s;
 }
 
@@ -60,6 +62,7 @@ UprightPlaceExecutor::UprightPlaceExecutor(const plugin::Params& p)
   pose_options_.min_elongation = p.get<double>("min_elongation");
   pose_options_.max_axis_disagreement_deg = p.get<double>("max_axis_disagreement_deg");
   readGraspCommandParams(p, gripper_, command_);
+  physics_ = physics::graspEvaluatorFrom(p);
 }
 
 EpisodeResult UprightPlaceExecutor::run(ExecutionContext& ctx) {
@@ -169,7 +172,7 @@ EpisodeResult UprightPlaceExecutor::attempts(ExecutionContext& ctx) {
       return fail("plan_failed", fmt::format("{} grasp(s) along the object refused; the last: {}", planned, refused));
     }
 
-    SimulatedArm arm(gripper_);
+    SimulatedArm arm(gripper_, physics_);
     const GraspOutcome out = arm.grasp(w.scene(), *cmd);
     if (frames_ > 0) {
       cv::Mat before = per.view.rgb.clone();

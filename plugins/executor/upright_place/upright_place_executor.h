@@ -1,6 +1,7 @@
 #pragma once
 /// @file `upright_place`: two-point grasping and placing the object upright (paper §IV-F).
 #include "fewgrasp/execution/grasp_command.h"
+#include "fewgrasp/execution/grasp_evaluator.h"
 #include "fewgrasp/execution/gripper.h"
 #include "fewgrasp/execution/pose_refinement.h"
 #include "fewgrasp/execution/pose_run_log.h"
@@ -27,6 +28,7 @@ class UprightPlaceExecutor : public Executor {
   Eigen::Vector2d place_xy_;
   execution::PoseRefinementOptions pose_options_;
   execution::GripperModel gripper_;
+  std::shared_ptr<execution::GraspEvaluator> physics_;  ///< decides grasp outcomes (the `physics` parameter)
   execution::CommandOptions command_;
   execution::PoseRunLog log_{"upright"};
 };

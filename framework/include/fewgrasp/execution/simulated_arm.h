@@ -11,6 +11,7 @@
 #include <string>
 
 #include "fewgrasp/core/grasp.h"
+#include "fewgrasp/execution/grasp_evaluator.h"
 #include "fewgrasp/execution/grasp_outcome.h"
 #include "fewgrasp/execution/gripper.h"
 #include "fewgrasp/execution/placement.h"
@@ -104,8 +105,10 @@ Eigen::Vector3d turnAboutClosingAxis(const Eigen::Vector3d& v, double closing_ya
 /// the per-episode state.
 class SimulatedArm {
  public:
-  /// Throws UsageError if the gripper is invalid.
+  /// Throws UsageError if the gripper is invalid. Grasps follow the hand-written outcome model.
   explicit SimulatedArm(GripperModel gripper = {});
+  /// The same with the grasp physics `evaluator` (null: the hand-written outcome model).
+  SimulatedArm(GripperModel gripper, std::shared_ptr<GraspEvaluator> evaluator);
   const GripperModel& gripper() const { return gripper_; }
   bool holding() const { return held_.has_value(); }
   /// The held object; throws UsageError when holding nothing.
@@ -114,6 +117,8 @@ class SimulatedArm {
   /// Executes a grasp. When the object is held it leaves the table (the scene loses it);
   /// otherwise the scene is unchanged. Throws UsageError if already holding something.
   GraspOutcome grasp(world::Scene& scene, const InstanceGrasp& grasp);
+  /// What grasp() would do, by the same physics, without changing the scene or the arm.
+  GraspOutcome preview(const world::Scene& scene, const InstanceGrasp& grasp) const;
 
   /// Carries the held object rigidly to a TCP at (x, y) with closing direction `yaw_rad` and
   /// opens: it drops onto the highest surface under it. Throws UsageError if holding nothing.
@@ -145,6 +150,7 @@ class SimulatedArm {
 
  private:
   GripperModel gripper_;
+  std::shared_ptr<GraspEvaluator> evaluator_;  ///< never null
   std::optional<HeldObject> held_;
 };
 

@@ -1,0 +1,175 @@
+// The MuJoCo grasp backend: each failure cause in a scene built so that it is the cause, and
+// the simulation's determinism. Scenes come from tests/execution/test_objects.h, like the
+// outcome model's tests, so both backends are specified on the same objects.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fewgrasp/core/error.h"
+#include "fewgrasp/physics/mujoco_grasp.h"
+#include "test_objects.h"
+
+using namespace fewgrasp;
+using namespace fewgrasp::execution;
+using namespace fewgrasp::execution::test;
+using namespace fewgrasp::physics;
+
+namespace {
+
+constexpr double kAcrossX = M_PI / 2;  // closing along robot y: across an object lying along x
+
+world::Scene oneBlock(double width = 0.03, double height = 0.02, double density = 500) {
+  world::Scene s;
+  s.add(block("target", 0.08, width, height, density), {0.45, 0.0, 0.0, 0.0});
+  return s;
+}
+
+// A 300 mm bar, 24 mm square, of 0.4 kg along x (the pitfall measured in shared/REFERENCE.md).
+world::Scene heavyBar(double friction) {
+  world::ObjectModel m{"bar", "bar", {}, {}};
+  m.parts.push_back(prism("bar", rect(-0.15, -0.012, 0.15, 0.012), 0.024, 0.4 / (0.3 * 0.024 * 0.024), friction));
+  m.points.push_back(point("bar", {0, 0}, 0.04));
+  m.validate();
+  world::Scene s;
+  s.add(std::make_shared<const world::ObjectModel>(m), {0.45, 0.0, 0.0, 0.0});
+  return s;
+}
+
+}  // namespace
+
+TEST(MujocoGrasp, CentredGraspOnABlockHolds) {
+  MujocoGraspEvaluator physics;
+  const MujocoTrial t = physics.simulate(oneBlock(), GripperModel{}, grasp(0.45, 0, 0.01, kAcrossX, 0.045));
+  EXPECT_EQ(t.outcome.status, GraspStatus::Held) << t.outcome.reason;
+  EXPECT_EQ(t.outcome.object, 0);
+  EXPECT_EQ(t.outcome.part, "body");
+  EXPECT_GT(t.lift_fraction, 0.95);
+  EXPECT_LT(t.tilt_deg, 2.0);
+  EXPECT_NEAR(t.opening_after_close_m, 0.03, 0.003);  // the block's width, less the soft contacts' give
+}
+
+TEST(MujocoGrasp, GraspOffCentreAlongTheClosingLinePushesTheBlockIntoTheMiddle) {
+  MujocoGraspEvaluator physics;
+  const MujocoTrial t = physics.simulate(oneBlock(), GripperModel{}, grasp(0.45, 0.01, 0.01, kAcrossX, 0.06));
+  ASSERT_EQ(t.outcome.status, GraspStatus::Held) << t.outcome.reason;
+  // The block's middle lay 10 mm along the closing direction (-y in the hand frame) from the
+  // TCP: the first finger pushes it that far, as the outcome model's centring says.
+  EXPECT_NEAR(t.outcome.centring_offset_m, -0.01, 0.003);
+}
+
+TEST(MujocoGrasp, OpeningNarrowerThanThePartFails) {
+  MujocoGraspEvaluator physics;
+  const MujocoTrial t = physics.simulate(oneBlock(0.04), GripperModel{}, grasp(0.45, 0, 0.01, kAcrossX, 0.03));
+  EXPECT_EQ(t.outcome.status, GraspStatus::TooNarrow) << t.outcome.reason;
+  EXPECT_EQ(t.outcome.object, 0);
+  EXPECT_GT(t.tip_height_error_m, 0.005);  // the fingers rest on the block's top
+}
+
+TEST(MujocoGrasp, ALongHeavyBarHeldFarFromItsCentreSlipsButHoldsAtTheCentre) {
+  MujocoGraspEvaluator physics;
+  const world::Scene s = heavyBar(0.2);
+  const MujocoTrial far = physics.simulate(s, GripperModel{}, grasp(0.45 - 0.12, 0, 0.012, kAcrossX, 0.045));
+  EXPECT_EQ(far.outcome.status, GraspStatus::Slipped) << far.outcome.reason;
+  EXPECT_GT(far.tilt_deg, 10.0);
+  const MujocoTrial centre = physics.simulate(s, GripperModel{}, grasp(0.45, 0, 0.012, kAcrossX, 0.045));
+  EXPECT_EQ(centre.outcome.status, GraspStatus::Held) << centre.outcome.reason;
+  // Friction is the cause: the same far grasp on a grippier bar holds.
+  const MujocoTrial grippy = physics.simulate(heavyBar(0.9), GripperModel{}, grasp(0.45 - 0.12, 0, 0.012, kAcrossX, 0.045));
+  EXPECT_EQ(grippy.outcome.status, GraspStatus::Held) << grippy.outcome.reason;
+}
+
+TEST(MujocoGrasp, AFragilePartBreaksAboveItsForceThresholdOnly) {
+  world::Scene s;
+  s.add(block("glass", 0.08, 0.03, 0.02, 300, /*fragile=*/true), {0.45, 0.0, 0.0, 0.0});
+  GraspSequence sequence;
+  sequence.fragile_break_force_n = 15.0;
+  MujocoGraspEvaluator physics({}, sequence);
+  GripperModel gentle, firm;
+  gentle.grip_force_n = 8.0;
+  firm.grip_force_n = 30.0;
+  const MujocoTrial soft = physics.simulate(s, gentle, grasp(0.45, 0, 0.01, kAcrossX, 0.045));
+  EXPECT_EQ(soft.outcome.status, GraspStatus::Held) << soft.outcome.reason;
+  EXPECT_LT(soft.max_fragile_force_n, 15.0);
+  const MujocoTrial hard = physics.simulate(s, firm, grasp(0.45, 0, 0.01, kAcrossX, 0.045));
+  EXPECT_EQ(hard.outcome.status, GraspStatus::Damaged) << hard.outcome.reason;
+  EXPECT_GT(hard.max_fragile_force_n, 15.0);
+}
+
+TEST(MujocoGrasp, ClosingOnTheEmptyTableMisses) {
+  MujocoGraspEvaluator physics;
+  const MujocoTrial t = physics.simulate(oneBlock(), GripperModel{}, grasp(0.30, 0.1, 0.01, kAcrossX, 0.045));
+  EXPECT_EQ(t.outcome.status, GraspStatus::Missed) << t.outcome.reason;
+}
+
+TEST(MujocoGrasp, AFingerLandingOnANeighbourIsACollision) {
+  world::Scene s = oneBlock();
+  s.add(block("neighbour", 0.08, 0.03, 0.04), {0.45, 0.04, 0.0, 0.0});  // under the +y finger, taller
+  MujocoGraspEvaluator physics;
+  const MujocoTrial t = physics.simulate(s, GripperModel{}, grasp(0.45, 0, 0.01, kAcrossX, 0.045));
+  EXPECT_EQ(t.outcome.status, GraspStatus::FingerCollision) << t.outcome.reason;
+  EXPECT_EQ(t.outcome.obstacle, 1);
+}
+
+TEST(MujocoGrasp, ClosingOnTwoTouchingObjectsIsReported) {
+  world::Scene s;
+  s.add(block("a", 0.08, 0.02, 0.02), {0.45, -0.0101, 0.0, 0.0});
+  s.add(block("b", 0.08, 0.02, 0.02), {0.45, 0.0101, 0.0, 0.0});
+  MujocoGraspEvaluator physics;
+  const MujocoTrial t = physics.simulate(s, GripperModel{}, grasp(0.45, 0, 0.01, kAcrossX, 0.06));
+  EXPECT_EQ(t.outcome.status, GraspStatus::TwoObjects) << t.outcome.reason;
+}
+
+TEST(MujocoGrasp, OpeningBeyondTheStrokeIsRefusedWithoutSimulating) {
+  MujocoGraspEvaluator physics;
+  const MujocoTrial t = physics.simulate(oneBlock(), GripperModel{}, grasp(0.45, 0, 0.01, kAcrossX, 0.10));
+  EXPECT_EQ(t.outcome.status, GraspStatus::OpeningOutOfRange);
+  EXPECT_EQ(t.steps, 0);
+}
+
+TEST(MujocoGrasp, TheSameGraspGivesTheSameTrialAndTheModelIsCompiledOncePerScene) {
+  MujocoGraspEvaluator physics;
+  const world::Scene s = heavyBar(0.3);
+  const MujocoTrial a = physics.simulate(s, GripperModel{}, grasp(0.40, 0, 0.012, kAcrossX, 0.045));
+  const MujocoTrial other = physics.simulate(s, GripperModel{}, grasp(0.45, 0, 0.012, kAcrossX, 0.045));
+  const MujocoTrial b = physics.simulate(s, GripperModel{}, grasp(0.40, 0, 0.012, kAcrossX, 0.045));
+  EXPECT_EQ(a.outcome.status, b.outcome.status);
+  EXPECT_EQ(a.tilt_deg, b.tilt_deg);
+  EXPECT_EQ(a.lift_fraction, b.lift_fraction);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(physics.compilations(), 1);
+  (void)other;
+}
+
+TEST(MujocoGrasp, ARoundDomePartIsGraspedAsAConvexMesh) {
+  world::ObjectModel m{"ball", "ball", {}, {}};
+  world::Part p = prism("ball", {}, 0.05, 200, 0.6);
+  for (int i = 0; i < 20; ++i) p.outline.emplace_back(0.025 * std::cos(2 * M_PI * i / 20), 0.025 * std::sin(2 * M_PI * i / 20));
+  p.profile = {world::ProfileKind::Dome, 0.0, 0.05};
+  m.parts.push_back(p);
+  m.points.push_back(point("ball", {0, 0}, 0.06));
+  m.validate();
+  world::Scene s;
+  s.add(std::make_shared<const world::ObjectModel>(m), {0.45, 0.0, 0.0, 0.0});
+  MujocoGraspEvaluator physics;
+  const MujocoTrial t = physics.simulate(s, GripperModel{}, grasp(0.45, 0, 0.01, kAcrossX, 0.065));
+  EXPECT_EQ(t.outcome.status, GraspStatus::Held) << t.outcome.reason;
+  // The pads hold it on its curved flank: wider apart than a closed hand, at most its 50 mm
+  // diameter. (Squeezed hard, the light dome creeps up the pads to a narrower section: the soft
+  // contacts' give, docs/physics.md.)
+  EXPECT_GT(t.opening_after_close_m, 0.03);
+  EXPECT_LT(t.opening_after_close_m, 0.05);
+}
+
+TEST(MujocoGrasp, OutOfRangeSettingsNameTheirField) {
+  ContactSettings contact;
+  contact.condim = 2;
+  try {
+    MujocoGraspEvaluator bad(contact);
+    FAIL() << "condim 2 accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("condim = 2"), std::string::npos) << e.what();
+  }
+  GraspSequence sequence;
+  sequence.lift_m = -1;
+  EXPECT_THROW(MujocoGraspEvaluator({}, sequence), UsageError);
+}
