@@ -173,3 +173,18 @@ TEST(MujocoGrasp, OutOfRangeSettingsNameTheirField) {
   sequence.lift_m = -1;
   EXPECT_THROW(MujocoGraspEvaluator({}, sequence), UsageError);
 }
+
+TEST(MujocoGrasp, OnlyObjectsWithinTheHandsReachAndWhatTheyRestOnAreSimulated) {
+  world::Scene s = oneBlock();                                   // 0: under the TCP
+  s.add(block("far", 0.04, 0.03, 0.02), {0.30, 0.15, 0.0, 0.0});  // 1: out of reach
+  s.add(block("support", 0.04, 0.04, 0.03), {0.62, 0.0, 0.0, 0.0});  // 2: out of reach, but carries 3
+  s.add(block("on_top", 0.12, 0.03, 0.02), {0.57, 0.0, 0.0, 0.03});  // 3: its end reaches the hand
+  MujocoGraspEvaluator physics;
+  const auto g = grasp(0.45, 0, 0.01, kAcrossX, 0.045);
+  EXPECT_EQ(physics.simulatedObjects(s, GripperModel{}, g), (std::vector<int>{0, 2, 3}));
+  // Indices in the outcome are the scene's, not the simulated subset's.
+  world::Scene shifted;
+  shifted.add(block("far", 0.04, 0.03, 0.02), {0.30, 0.15, 0.0, 0.0});
+  shifted.add(block("target", 0.08, 0.03, 0.02), {0.45, 0.0, 0.0, 0.0});
+  EXPECT_EQ(physics.simulate(shifted, GripperModel{}, g).outcome.object, 1);
+}

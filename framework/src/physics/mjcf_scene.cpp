@@ -12,8 +12,8 @@ namespace {
 using V2 = Eigen::Vector2d;
 
 // Height fractions of the stacked cross-sections of a curved part (denser near the top, where
-// the outline shrinks fastest).
-constexpr double kCurvedLayers[] = {0.0, 0.3, 0.55, 0.72, 0.85, 0.94, 1.0};
+// the outline shrinks fastest). Few: a convex mesh's collision cost grows with its vertices.
+constexpr double kCurvedLayers[] = {0.0, 0.4, 0.7, 0.9, 1.0};
 constexpr double kHandMassKg = 1.0, kFingerMassKg = 0.1, kPalmHeightM = 0.02;
 
 double cross(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -104,7 +104,7 @@ std::string quatOfYaw(double yaw) { return fmt::format("{:.9g} 0 0 {:.9g}", std:
 }  // namespace
 
 std::string sceneMjcf(const world::Scene& scene, const execution::GripperModel& g, const ContactSettings& c,
-                      std::vector<PartGeoms>* parts_out) {
+                      std::vector<PartGeoms>* parts_out, int room) {
   std::string assets, bodies;
   std::vector<PartGeoms> parts;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -168,11 +168,11 @@ std::string sceneMjcf(const world::Scene& scene, const execution::GripperModel& 
   }
   hand += "    </body>\n";
 
-  // Room for every contact the scene can make (a box pair gives up to 8, a mesh pair 1 to 4),
-  // kept small: MuJoCo 2.2 allocates a dense njmax x njmax matrix per mjData.
+  // Room for the contacts of a grasp: each geom on the table or a neighbour (a box pair gives up
+  // to 8 points, a mesh pair 1 to 4) and the hand's; up to 4 constraint rows each (condim 4).
   int geoms = 0;
   for (const auto& pg : parts) geoms += int(pg.geoms.size());
-  const int ncon = 60 + 10 * geoms;
+  const int ncon = std::max(1, room) * (40 + 4 * geoms);
   std::string xml = fmt::format(
       "<mujoco model=\"fewgrasp_scene\">\n"
       "  <compiler angle=\"radian\" boundmass=\"1e-6\" boundinertia=\"1e-10\"/>\n"

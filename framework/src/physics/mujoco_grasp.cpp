@@ -31,6 +31,9 @@ constexpr double kScanStep = 0.0005;      // the outcome model's grasp-line reso
 
 double mm(double m) { return m * 1000.0; }
 
+// Thrown inside a trial whose contacts overflowed the model's room.
+struct RoomFull {};
+
 void need(bool ok, const char* owner, const char* field, double v, const char* expected) {
   if (!ok) throw UsageError(fmt::format("{}: {} = {}; expected {}", owner, field, v, expected));
 }
@@ -79,6 +82,7 @@ void GraspSequence::validate() const {
   positive("lift_speed_m_s", lift_speed_m_s);
   nonNegative("hold_s", hold_s);
   positive("blocked_tolerance_m", blocked_tolerance_m);
+  nonNegative("neighbourhood_m", neighbourhood_m);
   need(min_lift_fraction > 0 && min_lift_fraction <= 1, o, "min_lift_fraction", min_lift_fraction, "in (0, 1]");
   need(max_tilt_deg > 0 && max_tilt_deg < 180, o, "max_tilt_deg", max_tilt_deg, "in (0, 180)");
   positive("fragile_break_force_n", fragile_break_force_n);
@@ -119,9 +123,59 @@ GraspOutcome MujocoGraspEvaluator::evaluate(const world::Scene& scene, const exe
   return simulate(scene, gripper, grasp).outcome;
 }
 
+std::vector<int> MujocoGraspEvaluator::simulatedObjects(const world::Scene& scene, const execution::GripperModel& g,
+                                                        const InstanceGrasp& grasp) const {
+  const std::size_t n = scene.objects.size();
+  std::vector<Eigen::Vector2d> centre(n);
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& o = scene.objects[i];
+    centre[i] = o.pose.toRobot(o.model->extentCentre()).head<2>();
+    radius[i] = o.model->extentRadius();
+  }
+  const double reach = g.stroke_m / 2 + g.finger_thickness_m + sequence_.neighbourhood_m;
+  std::vector<char> keep(n, 0);
+  for (std::size_t i = 0; i < n; ++i) keep[i] = (centre[i] - grasp.position.head<2>()).norm() - radius[i] < reach;
+  // What a kept object rests on is kept too (repeatedly: a stack), or it would fall.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < n; ++i)
+      if (keep[i] && scene.objects[i].pose.base_z > 1e-6)
+        for (std::size_t j = 0; j < n; ++j)
+          if (!keep[j] && (centre[i] - centre[j]).norm() < radius[i] + radius[j] &&
+              scene.objects[j].pose.base_z + scene.objects[j].model->height() > scene.objects[i].pose.base_z - 0.005)
+            keep[j] = grew = true;
+  }
+  std::vector<int> out;
+  for (std::size_t i = 0; i < n; ++i)
+    if (keep[i]) out.push_back(int(i));
+  return out;
+}
+
 MujocoTrial MujocoGraspEvaluator::simulate(const world::Scene& scene, const execution::GripperModel& g,
                                            const InstanceGrasp& grasp) {
   g.validate();
+  const std::vector<int> kept = simulatedObjects(scene, g, grasp);
+  world::Scene near;
+  near.table = scene.table;
+  for (int i : kept) near.objects.push_back(scene.objects[std::size_t(i)]);
+  MujocoTrial t;
+  for (int room = 1;; room *= 2) {
+    try {
+      t = simulateNear(near, g, grasp, room);
+      break;
+    } catch (const RoomFull&) {
+      if (room >= 64) throw UsageError("MuJoCo ran out of contact room even with 64 times the usual room");
+    }
+  }
+  auto back = [&](int i) { return i < 0 ? i : kept[std::size_t(i)]; };
+  t.outcome.object = back(t.outcome.object);
+  t.outcome.obstacle = back(t.outcome.obstacle);
+  return t;
+}
+
+MujocoTrial MujocoGraspEvaluator::simulateNear(const world::Scene& scene, const execution::GripperModel& g,
+                                               const InstanceGrasp& grasp, int room) {
   MujocoTrial trial;
   GraspOutcome& out = trial.outcome;
   const double w = grasp.width_m, z = grasp.position.z();
@@ -143,7 +197,7 @@ MujocoTrial MujocoGraspEvaluator::simulate(const world::Scene& scene, const exec
 
   // The model of this scene: compiled once, reused while the scene and the hand are the same.
   std::vector<PartGeoms> part_geoms;
-  std::string xml = sceneMjcf(scene, g, contact_, &part_geoms);
+  std::string xml = sceneMjcf(scene, g, contact_, &part_geoms, room);
   if (!compiled_ || compiled_->xml != xml) {
     compiled_.reset();
     auto c = std::make_unique<Compiled>();
@@ -278,12 +332,10 @@ MujocoTrial MujocoGraspEvaluator::simulate(const world::Scene& scene, const exec
     return best;
   };
 
-  // MuJoCo drops contacts beyond its preallocated room with only a warning: refuse the trial.
+  // MuJoCo drops contacts beyond its preallocated room with only a warning: such a trial is
+  // thrown away and run again in a model with twice the room.
   auto checkRoom = [&] {
-    if (d->warning[mjWARN_CONTACTFULL].number > 0 || d->warning[mjWARN_CNSTRFULL].number > 0)
-      throw UsageError(fmt::format("MuJoCo ran out of contact room ({} contacts, {} constraint rows) in a scene of {} "
-                                   "objects: raise the limits in physics/mjcf_scene.cpp",
-                                   m->nconmax, m->njmax, scene.objects.size()));
+    if (d->warning[mjWARN_CONTACTFULL].number > 0 || d->warning[mjWARN_CNSTRFULL].number > 0) throw RoomFull{};
   };
 
   // 1. Descend to the commanded tip height, then settle.

@@ -384,3 +384,23 @@ TEST(PickExecutor, ATargetWithNoFeasibleGraspIsSolvedByMovingTheNeighboursAside)
   EXPECT_FALSE(stuck.result.success);
   EXPECT_EQ(metric(stuck.result, "attempts"), 0) << stuck.result.message;
 }
+
+TEST(PickExecutor, WithMujocoPhysicsPicksTheTargetIntoTheContainer) {
+  const PickRun r = runPick({targetGrasp(), boxGrasp()}, nullptr, params({{"physics", std::string("mujoco")}}),
+                            "into_box_mujoco");
+  EXPECT_TRUE(r.result.success) << r.result.message;
+  EXPECT_EQ(metric(r.result, "true_picks"), 1);
+  const world::Scene& s = r.env->scene();
+  EXPECT_EQ(containment(s, std::size_t(s.find("bin")), std::size_t(s.find("target"))), Containment::Inside);
+}
+
+TEST(PickExecutor, WithMujocoPhysicsATooNarrowOpeningIsCountedByItsCause) {
+  DecodedGrasp narrow = targetGrasp();
+  narrow.robot.width_m = 0.015;
+  const PickRun r = runPick({narrow, boxGrasp()}, nullptr,
+                            params({{"opening_margin_m", 0.0}, {"widen_to_clear", false},
+                                    {"physics", std::string("mujoco")}}),
+                            "narrow_mujoco");
+  EXPECT_FALSE(r.result.success);
+  EXPECT_EQ(metric(r.result, "grasp_too_narrow"), 1);
+}

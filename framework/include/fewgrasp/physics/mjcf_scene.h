@@ -37,7 +37,10 @@ struct PartGeoms {
 /// model (body_pos, body_quat of "hand"), so one model serves every grasp in the scene. The hand's
 /// frame: origin at the TCP (between the finger tips), x the closing direction, z up. `parts`, if
 /// given, receives the geoms of every part.
+/// `room` scales the contact and constraint room preallocated (MuJoCo 2.2 allocates a dense
+/// njmax x njmax matrix per mjData, so it is kept near what a grasp needs; a caller that finds
+/// it full compiles again with twice the room).
 std::string sceneMjcf(const world::Scene& scene, const execution::GripperModel& gripper,
-                      const ContactSettings& contact, std::vector<PartGeoms>* parts = nullptr);
+                      const ContactSettings& contact, std::vector<PartGeoms>* parts = nullptr, int room = 1);
 
 }  // namespace fewgrasp::physics

@@ -14,6 +14,7 @@
 ///    rise or turned more than `max_tilt_deg` in the hand: Slipped. Otherwise Held.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fewgrasp/execution/grasp_evaluator.h"
 #include "fewgrasp/physics/contact_settings.h"
@@ -34,6 +35,10 @@ struct GraspSequence {
   double min_lift_fraction = 0.8;
   double max_tilt_deg = 10.0;
   double fragile_break_force_n = 15.0; ///< contact force at which a fragile part gives way
+  /// Only objects whose outline circle comes within this of the hand's reach (half the stroke
+  /// plus a finger, round the TCP) are simulated, with whatever they rest on; the rest of the
+  /// table cannot touch the hand in one grasp and would only cost time.
+  double neighbourhood_m = 0.05;
   /// Throws UsageError naming the field whose value is out of range.
   void validate() const;
 };
@@ -67,6 +72,10 @@ class MujocoGraspEvaluator final : public execution::GraspEvaluator {
   /// InputError if MuJoCo refuses the scene's model (the message names MuJoCo's reason).
   MujocoTrial simulate(const world::Scene& scene, const execution::GripperModel& gripper, const InstanceGrasp& grasp);
 
+  /// Scene indices of the objects simulated for `grasp` (see GraspSequence::neighbourhood_m).
+  std::vector<int> simulatedObjects(const world::Scene& scene, const execution::GripperModel& gripper,
+                                    const InstanceGrasp& grasp) const;
+
   const ContactSettings& contact() const { return contact_; }
   const GraspSequence& sequence() const { return sequence_; }
   /// How many times a model was compiled (a new scene or gripper geometry).
@@ -74,6 +83,8 @@ class MujocoGraspEvaluator final : public execution::GraspEvaluator {
 
  private:
   struct Compiled;
+  MujocoTrial simulateNear(const world::Scene& near, const execution::GripperModel& gripper, const InstanceGrasp& grasp,
+                           int room);
   ContactSettings contact_;
   GraspSequence sequence_;
   std::unique_ptr<Compiled> compiled_;
