@@ -20,6 +20,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libspdlog-dev libfmt-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
+  libmujoco-dev
 )
 
 missing=()
