@@ -103,6 +103,9 @@ TEST(GrConvNetTraining, AdamStepsFitOneBatch) {
 
 // train() end to end on a tiny generated dataset: checkpoints, loss curve, resume.
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/dataset/generator.h"
@@ -115,7 +118,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(GrConvNetTraining, TrainsWritesCheckpointsAndResumes) {
-  const fs::path root = fs::temp_directory_path() / "fewgrasp_grconvnet_train_test";
+  // Per process: two checkouts (or ctest -j) running this test at once must not share a folder.
+  const fs::path root = fs::temp_directory_path() / ("fewgrasp_grconvnet_train_test_" + std::to_string(::getpid()));
   fs::remove_all(root);
   dataset::generate(world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml"),
                     root / "tiny", false);
