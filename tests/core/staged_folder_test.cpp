@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <memory>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/staged_folder.h"
@@ -65,6 +68,28 @@ TEST(StagedFolder, AnUnfinishedRunLeavesTheEarlierOutputUntouched) {
   }
   EXPECT_EQ(readTextFile(root / "out" / "report.md"), "old report");
   EXPECT_EQ(entries(root), 1);
+}
+
+// The leftover of a killed writer is removed by the next writer to the same place, once no
+// process has the id in its name; a live writer's folder and look-alike names are left alone.
+TEST(StagedFolder, LeftoverOfAKilledWriterIsRemovedByTheNextOneButALiveWritersIsKept) {
+  const fs::path root = freshRoot("leftover");
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);  // gone: its id names no process now
+  const fs::path dead = root / (".out.partial-" + std::to_string(child));
+  const fs::path live = root / (".out.partial-" + std::to_string(::getppid()));
+  const fs::path other = root / ".out.partial-notapid";
+  const fs::path other_place = root / (".elsewhere.partial-" + std::to_string(child));
+  for (const auto& d : {dead, live, other, other_place}) writeTextAtomically(d / "report.md", "half");
+  StagedFolder f(root / "out", StagedFolder::Replace::EarlierRun);
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));
+  EXPECT_TRUE(fs::exists(other_place));
+  f.commit();
+  fs::remove_all(root);
 }
 
 TEST(StagedFolder, TheEarlierRunIsKeptAsPreviousAndSaidSo) {

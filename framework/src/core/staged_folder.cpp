@@ -1,5 +1,8 @@
 #include "fewgrasp/core/staged_folder.h"
 
+#include <cerrno>
+
+#include <signal.h>
 #include <unistd.h>
 
 #include <spdlog/spdlog.h>
@@ -28,6 +31,34 @@ bool isEarlierRun(const fs::path& p) {
 
 fs::path previousOf(const fs::path& final_path) { return final_path.parent_path() / (final_path.filename().string() + ".previous"); }
 
+// The process id in a staging folder's name ("<prefix><digits>"), or -1.
+long stagingPid(const std::string& name, const std::string& prefix) {
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0 || name.size() - prefix.size() > 9)
+    return -1;
+  long pid = 0;
+  for (std::size_t i = prefix.size(); i < name.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9') return -1;
+    pid = pid * 10 + (name[i] - '0');
+  }
+  return pid > 0 ? pid : -1;
+}
+
+// Staging folders of `final_path` left by killed writers: the process named in the folder's
+// name no longer exists. A folder of a live process (a run writing to the same place right now,
+// or a reused id) is left alone; so is anything whose name does not end in a process id.
+void removeStagingOfDeadProcesses(const fs::path& final_path) {
+  const std::string prefix = "." + final_path.filename().string() + ".partial-";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(final_path.parent_path(), ec)) {
+    const long pid = stagingPid(e.path().filename().string(), prefix);
+    if (pid < 0 || pid == long(::getpid()) || !e.is_directory(ec)) continue;
+    if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
+    spdlog::warn("removing {}: the unfinished output of process {}, which was stopped before it finished (killed?)",
+                 e.path().string(), pid);
+    fs::remove_all(e.path(), ec);
+  }
+}
+
 }  // namespace
 
 void StagedFolder::requireReplaceable(const fs::path& final_path, Replace replace) {
@@ -53,6 +84,7 @@ StagedFolder::StagedFolder(fs::path final_path, Replace replace) : final_(std::m
   final_ = fs::absolute(final_).lexically_normal();
   staging_ = final_.parent_path() / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(staging_);  // ours: a leftover of an earlier process with the same id
+  removeStagingOfDeadProcesses(final_);
   fs::create_directories(staging_);
   if (replace_ == Replace::EarlierRun)
     writeTextAtomically(staging_ / kMarker,

@@ -13,7 +13,10 @@ namespace fewgrasp {
 /// marker existed); that earlier output is then kept as `<name>.previous`
 /// and the log says so. A folder that is neither (user files, a pipeline's own folder) is never
 /// touched: InputError. If the writer stops with an exception the staging folder is removed; if
-/// it is killed, the staging folder is left (named as unfinished) and the final place is as it was.
+/// it is killed, the staging folder is left (named as unfinished) and the final place is as it was;
+/// the next StagedFolder for the same place removes it (with a warning) once no process with the
+/// id in its name is running. (Process ids are those of this machine's, or container's, view: a
+/// writer in another pid namespace sharing the folder would look dead.)
 class StagedFolder {
  public:
   enum class Replace { OnlyEmpty, EarlierRun };
