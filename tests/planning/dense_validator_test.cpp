@@ -55,3 +55,26 @@ TEST(DenseValidator, RejectsTooFastTrajectories) {
   EXPECT_FALSE(r.valid);
   EXPECT_THAT(r.reason, ::testing::HasSubstr("exceeds the limit"));
 }
+
+// The TCP bound holds on its own: with a joint step too coarse to matter, a 20 cm sweep is still
+// checked at least every 5 mm of TCP motion (the TCP positions compared are real vectors, not
+// views of a destroyed pose).
+TEST(DenseValidator, ChecksAStateAtLeastEveryTcpStepWhenJointStepsAreCoarse) {
+  const PickPlacePlanner planner(cell(), PlannerSettings{});
+  const auto& k = planner.kinematics();
+  const ArmJoints a = *k.nearest(planner.flangeFor(PickPlacePlanner::topDownTcp({0.40, 0.10, 0.10}, 0)), cell()->home);
+  const ArmJoints b = *k.nearest(planner.flangeFor(PickPlacePlanner::topDownTcp({0.40, -0.10, 0.10}, 0)), a);
+  DenseValidatorOptions o;
+  o.joint_step = 10.0;  // one state per segment as far as the joints go
+  o.tcp_step = 0.005;
+  const DenseValidator v(planner.fixedWorld(), o);
+  const LegTrajectory leg = timeParameterize("sweep", {a, b}, {0.05}, ArmJoints::Constant(M_PI), ArmJoints::Constant(M_PI));
+  const ValidationResult r = v.validateLeg(leg, planner.fixedWorld());
+  ASSERT_TRUE(r.valid) << r.reason;
+  double tcp_length = 0;
+  for (std::size_t i = 1; i < leg.points.size(); ++i)
+    tcp_length += (robot::tcpPose(*cell()->model, leg.points[i].q).translation() -
+                   robot::tcpPose(*cell()->model, leg.points[i - 1].q).translation()).norm();
+  EXPECT_GT(tcp_length, 0.19);
+  EXPECT_GE(double(r.states_checked), tcp_length / o.tcp_step);
+}

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
@@ -97,7 +99,7 @@ bool DenseValidator::stateValid(const ArmJoints& q, double opening, const Scene&
     // collide() on a const manager is not offered by FCL; the tree is not modified by it.
     const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(scene.manager).collide(robot_objs[s].get(), &d, narrowPhase);
     if (d.hit) {
-      if (why) *why = model.links()[shapes[s].link].name + " hits " + obstacles[d.obstacle].name;
+      if (why) *why = world.shapeName(s) + " hits " + obstacles[d.obstacle].name;
       return false;
     }
   }
@@ -105,7 +107,7 @@ bool DenseValidator::stateValid(const ArmJoints& q, double opening, const Scene&
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     if (fcl::collide(robot_objs[i].get(), robot_objs[j].get(), request, result) > 0) {
-      if (why) *why = model.links()[shapes[i].link].name + " hits " + model.links()[shapes[j].link].name;
+      if (why) *why = world.shapeName(std::size_t(i)) + " hits " + world.shapeName(std::size_t(j));
       return false;
     }
   }
@@ -127,7 +129,9 @@ ValidationResult DenseValidator::validateLeg(const LegTrajectory& leg, const col
     return r;
   }
   const robot::RobotModel& model = *model_;
-  auto tcp = [&](const ArmJoints& q) { return robot::tcpPose(model, q).translation(); };
+  // Returns a vector, not the expression: translation() of the temporary pose would be a view
+  // into it, dangling once the lambda returns (GCC's -Wdangling-pointer found this).
+  auto tcp = [&](const ArmJoints& q) -> Eigen::Vector3d { return robot::tcpPose(model, q).translation(); };
   const Scene scene(world);
   std::string why;
   if (!stateValid(leg.points[0].q, leg.points[0].opening, scene, &why)) return fail("waypoint 0 " + why);
@@ -179,7 +183,7 @@ ValidationResult validatePlan(const PickPlacePlanner& planner, const PickPlaceRe
   }
   const robot::RobotModel& model = *planner.config().model;
   const collision::CollisionWorld before = planner.sceneWorld(request.scene);
-  std::optional<collision::CollisionWorld> after;
+  std::optional<collision::CollisionWorld> after, carrying;
   for (std::size_t i = 0; i < plan.legs.size(); ++i) {
     const LegTrajectory& leg = plan.legs[i];
     if (leg.name == "close" && !leg.points.empty()) {
@@ -187,7 +191,11 @@ ValidationResult validatePlan(const PickPlacePlanner& planner, const PickPlaceRe
       InstanceGrasp held = request.grasp;
       const Eigen::Isometry3d tcp = robot::tcpPose(model, leg.points.front().q);
       held.yaw_rad = std::atan2(tcp.linear()(1, 0), tcp.linear()(0, 0));
-      after = planner.sceneWorld(request.scene, &held);
+      // The held object relative to the grasp as executed.
+      std::optional<HeldObject> object = request.held_object;
+      if (object) object->centre_xy = Eigen::Rotation2Dd(request.grasp.yaw_rad - held.yaw_rad) * object->centre_xy;
+      after = planner.sceneWorld(request.scene, &held, object ? &*object : nullptr);
+      if (object) carrying = planner.carryingWorld(*after, *object, held, held.yaw_rad);
     }
     if (i > 0 && !leg.points.empty() && !plan.legs[i - 1].points.empty()) {
       const TrajectoryPoint& a = plan.legs[i - 1].points.back();
@@ -198,7 +206,9 @@ ValidationResult validatePlan(const PickPlacePlanner& planner, const PickPlaceRe
         return total;
       }
     }
-    const ValidationResult r = validator.validateLeg(leg, after ? *after : before);
+    const collision::CollisionWorld& world =
+        carrying && PickPlacePlanner::carriesObject(leg.name) ? *carrying : after ? *after : before;
+    const ValidationResult r = validator.validateLeg(leg, world);
     total.states_checked += r.states_checked;
     if (!r.valid) {
       total.valid = false;
