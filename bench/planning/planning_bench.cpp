@@ -108,6 +108,25 @@ void BM_CollisionCheckNearClutter(benchmark::State& state) {
 }
 BENCHMARK(BM_CollisionCheckNearClutter);
 
+/// As BM_CollisionCheckRandom, carrying an object (transport and place): a cylinder 8 cm
+/// across and 10 cm long hanging below the TCP, one more shape against every obstacle and arm link.
+void BM_CollisionCheckRandomCarrying(benchmark::State& state) {
+  collision::AttachedCylinder held;
+  held.name = "held object";
+  held.link = "tcp";
+  held.origin.translation() = Eigen::Vector3d(0, 0, 0.03);
+  held.radius = 0.04;
+  held.length = 0.10;
+  const collision::CollisionWorld world = clutteredWorld().withAttached(held);
+  const auto qs = randomConfigurations(4096, 5);
+  collision::CollisionData data(world.model());
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) hits += world.inCollision(data, qs[i++ & 4095], 0.06);
+  state.SetItemsProcessed(state.iterations());
+  state.counters["colliding_%"] = 100.0 * double(hits) / double(state.iterations());
+}
+BENCHMARK(BM_CollisionCheckRandomCarrying);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "fewgrasp/collision/collision_world.h"
+#include "fewgrasp/core/error.h"
 #include "fewgrasp/core/random.h"
 #include "fewgrasp/robot/robot_config.h"
 #include "fewgrasp/robot/ur5_kinematics.h"
@@ -156,4 +157,55 @@ TEST(CollisionWorld, SceneObstaclesReplaceEachOtherButFixedOnesStay) {
   EXPECT_EQ(a.obstacles().size(), base.obstacles().size() + 1);
   EXPECT_EQ(b.obstacles().size(), base.obstacles().size() + 1);
   EXPECT_EQ(b.obstacles().back().name, "b");
+}
+
+// A held object is a shape carried by the TCP: it hits what the arm alone clears, its grip
+// (fingers, gripper, wrist 3) never counts, and the rest of the arm does.
+TEST(CollisionWorld, AttachedHeldObjectHitsObstaclesAndTheArmButNotItsOwnGripper) {
+  const RobotConfig& c = cell();
+  // TCP 20 cm above the table; a post 8 cm tall stands beside the point under it, 3-5 cm off.
+  const Eigen::Vector3d tcp(0.45, 0.0, 0.20);
+  const CollisionWorld w = CollisionWorld::fromConfig(c, {makeBox("post", {0.45, 0.04, 0.04}, {0.02, 0.02, 0.08})});
+  const JointVector q = topDownIk(tcp);
+  CollisionData data(*c.model);
+  CollisionReport report;
+  ASSERT_FALSE(w.inCollision(data, q, 0.04, &report)) << report.describe();
+  // An object 9 cm wide hanging 13 cm below the TCP, held in the closed fingers: it reaches
+  // down past the post's top (8 cm above the table) and across to the post.
+  AttachedCylinder held;
+  held.name = "held object";
+  held.link = "tcp";
+  held.origin.translation() = Eigen::Vector3d(0, 0, 0.15 / 2 - 0.02);  // TCP z points down
+  held.radius = 0.045;
+  held.length = 0.15;
+  const CollisionWorld carrying = w.withAttached(held);
+  EXPECT_TRUE(carrying.inCollision(data, q, 0.04, &report));
+  EXPECT_EQ(report.first, "held object");
+  EXPECT_EQ(report.second, "post");
+  // The same object away from the post is clear, though it sits between the closed fingers.
+  const JointVector free_q = topDownIk({0.45, -0.08, 0.20});
+  EXPECT_FALSE(carrying.inCollision(data, free_q, 0.04, &report)) << report.describe();
+  // Its own grip is never a pair; other arm links are.
+  for (const auto& [a, b] : carrying.enabledSelfPairs()) {
+    if (a != "held object" && b != "held object") continue;
+    const std::string link = a == "held object" ? b : a;
+    EXPECT_THAT(link, ::testing::Not(::testing::AnyOf("wrist_3_link", "gripper_base", "left_finger", "right_finger")));
+  }
+  const auto pairs = carrying.enabledSelfPairs();
+  EXPECT_NE(std::find(pairs.begin(), pairs.end(), std::make_pair(std::string("forearm_link"), std::string("held object"))),
+            pairs.end());
+  // A held object that reaches back up to the forearm is a self collision.
+  AttachedCylinder long_one = held;
+  long_one.radius = 0.30;
+  long_one.length = 0.02;
+  long_one.origin.translation() = Eigen::Vector3d(0, 0, -0.30);  // above the flange, where the wrists are
+  EXPECT_TRUE(w.withAttached(long_one).inCollision(data, free_q, 0.04, &report));
+  EXPECT_TRUE(report.first == "held object" || report.second == "held object") << report.describe();
+  // Bad sizes and links are refused.
+  AttachedCylinder bad = held;
+  bad.radius = 0;
+  EXPECT_THROW(w.withAttached(bad), InputError);
+  bad = held;
+  bad.link = "no_such_link";
+  EXPECT_THROW(w.withAttached(bad), InputError);
 }

@@ -25,6 +25,8 @@ const PickPlacePlanner& planner() {
   return p;
 }
 
+constexpr double kPiOver2 = 1.5707963267948966;
+
 InstanceGrasp graspAt(double x, double y, double z, double yaw = 0.3, double width = 0.04) {
   InstanceGrasp g;
   g.position = {x, y, z};
@@ -218,6 +220,68 @@ TEST(PickPlacePlanner, JointLegAroundAWallIsFoundAndDenselyValid) {
   const DenseValidator v(world);
   const ValidationResult r = v.validateLeg(leg.trajectory, world);
   EXPECT_TRUE(r.valid) << r.reason;
+}
+
+// A tall object grasped near its top hangs 10 cm below the TCP: the arm and gripper alone fit
+// into the bin at the release height, but an object 24 cm wide does not fit between its walls.
+TEST(PickPlacePlanner, HeldObjectTooWideForTheBinIsRefusedThoughTheArmAloneFits) {
+  PickPlaceRequest req;
+  req.grasp = graspAt(0.45, 0.05, 0.10);
+  const PickPlacePlan arm_only = planner().plan(req);
+  ASSERT_TRUE(arm_only.ok()) << arm_only.reason;
+  HeldObject slim;
+  slim.radius = 0.03;
+  slim.bottom_z = -0.10;
+  slim.top_z = 0.02;
+  req.held_object = slim;
+  const PickPlacePlan with_slim = planner().plan(req);
+  ASSERT_TRUE(with_slim.ok()) << with_slim.reason;
+  EXPECT_TRUE(validatePlan(planner(), req, with_slim, DenseValidator(planner().fixedWorld())).valid);
+  HeldObject wide = slim;
+  wide.radius = 0.12;  // the bin is 20 cm across inside its 1 cm walls
+  req.held_object = wide;
+  const PickPlacePlan refused = planner().plan(req);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_EQ(refused.failed_leg, "transport");
+  EXPECT_THAT(refused.reason, ::testing::HasSubstr("held object"));
+  EXPECT_THAT(refused.reason, ::testing::HasSubstr("bin"));
+  // The independent validator, given what is held, refuses the arm-only plan too.
+  const ValidationResult v = validatePlan(planner(), req, arm_only, DenseValidator(planner().fixedWorld()));
+  EXPECT_FALSE(v.valid);
+  EXPECT_THAT(v.reason, ::testing::HasSubstr("held object hits bin"));
+}
+
+// A long bar grasped across one end: after the lift the rest of the bar (beyond the small
+// rectangle cleared around the fingers) is still in the heightmap, under the carried bar; the
+// planner takes the held object's whole footprint out of the scene, so it is not its own
+// obstacle, while other clutter stays.
+TEST(PickPlacePlanner, HeldObjectsOwnFootprintIsNoObstacleOnceLifted) {
+  const auto bar = collision::makeBox("bar", {0.45, 0.0, 0.07}, {0.20, 0.04, 0.14});
+  const RgbdImage image = renderBoxes({bar}, cell()->camera);
+  PickPlaceRequest req;
+  req.grasp = graspAt(0.38, 0.0, 0.12, kPiOver2, 0.04);  // closing across the bar, 3 cm from its end
+  req.scene = &image;
+  HeldObject h;
+  // Footprint centre 7 cm along +x from the grasp: in the grasp frame (x along the yaw, +y), that is -y.
+  h.centre_xy = Eigen::Vector2d(0.0, -0.07);
+  h.radius = 0.105;
+  h.bottom_z = -0.12;
+  h.top_z = 0.02;
+  req.held_object = h;
+  // Released high above the bin: the bar, 21 cm across its footprint circle, does not fit in.
+  req.place = Eigen::Vector3d(cell()->bin.centre.x(), cell()->bin.centre.y(), 0.30);
+  const PickPlacePlan plan = planner().plan(req);
+  ASSERT_TRUE(plan.ok()) << plan.reason;
+  EXPECT_TRUE(validatePlan(planner(), req, plan, DenseValidator(planner().fixedWorld())).valid);
+  // Without clearing the footprint, the start of the transport collides with the bar's far end.
+  InstanceGrasp held = req.grasp;
+  const Eigen::Isometry3d tcp = robot::tcpPose(*cell()->model, plan.legs[2].points.front().q);
+  held.yaw_rad = std::atan2(tcp.linear()(1, 0), tcp.linear()(0, 0));
+  const auto uncleared = planner().carryingWorld(planner().sceneWorld(&image, &held), h, req.grasp, held.yaw_rad);
+  collision::CollisionData data(*cell()->model);
+  collision::CollisionReport report;
+  EXPECT_TRUE(uncleared.inCollision(data, plan.legs[4].points.front().q, plan.legs[4].points.front().opening, &report));
+  EXPECT_EQ(report.first, "held object");
 }
 
 TEST(BoxScene, SameSeedSameSceneAndDepthSeesTheBoxTops) {

@@ -20,6 +20,7 @@
 #include "fewgrasp/planning/plan_benchmark.h"
 #include "fewgrasp/planning/plan_picture.h"
 #include "fewgrasp/execution/grasp_command.h"
+#include "fewgrasp/execution/held_footprint.h"
 #include "fewgrasp/world/renderer.h"
 #include "fewgrasp/world/task_plan.h"
 
@@ -45,6 +46,7 @@ struct PlanOptions {
   int benchmark = 0;
   bool world = false;         // scenes from the synthetic world instead of boxes
   std::string world_config;   // world YAML; default: the paper's world
+  bool arm_only = false;      // benchmark: carry no held object (only arm and gripper checked)
   std::string out = "plan_out";
 };
 
@@ -80,6 +82,7 @@ class WorldQueries {
       planning::BenchmarkQuery q;
       q.image = view;
       q.grasp = *command;
+      q.held_object = execution::heldObject(view, g, *command);  // what an executor would carry
       q.objects = ex.scene.objects.size();
       return q;
     }
@@ -211,6 +214,16 @@ void runBenchmark(const PlanOptions& o) {
     request.queries = [&world_queries](int i, std::uint64_t) { return world_queries->query(i); };
     request.query_description = "o1's demonstrated grasp in synthetic-world scenes";
   }
+  if (o.arm_only) {
+    // The same queries with nothing carried: the figures before the held object was checked.
+    planning::QuerySource inner = request.queries ? request.queries : planning::boxSceneQueries(*config);
+    request.queries = [inner](int i, std::uint64_t seed) {
+      std::optional<planning::BenchmarkQuery> q = inner(i, seed);
+      if (q) q->held_object.reset();
+      return q;
+    };
+    request.query_description += " (arm and gripper only: no held object)";
+  }
   Progress progress("plan benchmark", std::size_t(o.benchmark));
   request.progress = [&progress](int done, const std::string& note) { progress.update(std::size_t(done), note); };
   const planning::PlanBenchmarkResult result = planning::runPlanBenchmark(planner, request);
@@ -221,6 +234,7 @@ void runBenchmark(const PlanOptions& o) {
     PickPlaceRequest req;
     req.scene = &result.example->query.image;
     req.grasp = result.example->query.grasp;
+    req.held_object = result.example->query.held_object;
     req.seed = result.example->seed;
     writePicture(out / "benchmark_example.png", planner, req, result.example->plan);
   }
@@ -270,6 +284,9 @@ void addPlanCommand(CLI::App& app, const GlobalOptions&) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--world", o->world, "Benchmark on synthetic-world scenes (o1's demonstrated grasp) instead of boxes");
   cmd->add_option("--world-config", o->world_config, "World YAML for --world (default: the paper's world)");
+  cmd->add_flag("--arm-only", o->arm_only,
+                "Benchmark: plan transport and place without the grasped object attached (only arm and gripper "
+                "checked, as before the held object was modelled)");
   cmd->add_option("--out", o->out, "Output folder (picture, trajectory CSV, benchmark log and table)")->capture_default_str();
   cmd->callback([o] {
     planning::checkPlannerName(o->planner);

@@ -1,6 +1,7 @@
 #include "fewgrasp/collision/collision_world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include <fcl/narrowphase/collision.h>
@@ -109,16 +110,51 @@ void CollisionWorld::setObstacles(std::vector<BoxObstacle> obstacles,
       if (obstacles_[o].name != obstacle) continue;
       found = true;
       for (std::size_t s = 0; s < shapes_.size(); ++s)
-        if (shapes_[s].link == l) skip_[s][o] = 1;
+        if (shapes_[s].link == l && shapes_[s].name.empty()) skip_[s][o] = 1;  // not attached shapes
     }
     if (!found) throw InputError("allowed contact [" + link + ", " + obstacle + "]: no obstacle named '" + obstacle + "'");
   }
 }
 
+CollisionWorld CollisionWorld::withAttached(const AttachedCylinder& shape) const {
+  if (!(shape.radius > 0 && shape.length > 0 && std::isfinite(shape.radius) && std::isfinite(shape.length)))
+    throw InputError("attached shape '" + shape.name + "': radius " + std::to_string(shape.radius) + " m, length " +
+                     std::to_string(shape.length) + " m; expected both > 0");
+  const int link = model_->requireLink(shape.link);
+  // The links rigidly fixed to `link`: walk up to the nearest link an arm joint moves, then
+  // take it and everything below it that only fixed joints and fingers attach.
+  const auto& links = model_->links();
+  int hand = link;
+  while (hand >= 0 && links[std::size_t(hand)].motion != robot::LinkMotion::ArmJoint) hand = links[std::size_t(hand)].parent;
+  std::vector<char> rigid(links.size(), 0);
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    int a = int(l);
+    while (a >= 0 && a != hand && links[std::size_t(a)].motion != robot::LinkMotion::ArmJoint) a = links[std::size_t(a)].parent;
+    rigid[l] = (a == hand && hand >= 0) || int(l) == link;
+  }
+  CollisionWorld w(*this);
+  RobotShape rs;
+  rs.link = link;
+  rs.geometry = std::make_shared<fcl::Cylinderd>(shape.radius + padding_, shape.length + 2 * padding_);
+  rs.origin = shape.origin;
+  rs.radius = std::hypot(shape.radius, shape.length / 2) + padding_ * 1.7320508075688772;
+  rs.name = shape.name.empty() ? "attached shape" : shape.name;
+  const int index = int(w.shapes_.size());
+  w.shapes_.push_back(rs);
+  for (int i = 0; i < index; ++i)
+    if (!rigid[std::size_t(w.shapes_[std::size_t(i)].link)]) w.self_pairs_.emplace_back(i, index);
+  w.skip_.push_back(std::vector<char>(w.obstacles_.size(), 0));
+  return w;
+}
+
+const std::string& CollisionWorld::shapeName(std::size_t s) const {
+  return shapes_[s].name.empty() ? model_->links()[std::size_t(shapes_[s].link)].name : shapes_[s].name;
+}
+
 std::vector<std::pair<std::string, std::string>> CollisionWorld::enabledSelfPairs() const {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [i, j] : self_pairs_) {
-    std::pair<std::string, std::string> p{model_->links()[shapes_[i].link].name, model_->links()[shapes_[j].link].name};
+    std::pair<std::string, std::string> p{shapeName(std::size_t(i)), shapeName(std::size_t(j))};
     if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
   }
   return out;
@@ -143,7 +179,7 @@ bool CollisionWorld::checkObstacles(CollisionData& data, CollisionReport* report
                      obstacles_[o].pose)) {
         if (report) {
           report->collision = true;
-          report->first = model_->links()[shapes_[s].link].name;
+          report->first = shapeName(s);
           report->second = obstacles_[o].name;
         }
         return true;
@@ -160,8 +196,8 @@ bool CollisionWorld::checkSelf(CollisionData& data, CollisionReport* report) con
     if (fclCollide(shapes_[i].geometry.get(), data.shape_poses[i], shapes_[j].geometry.get(), data.shape_poses[j])) {
       if (report) {
         report->collision = true;
-        report->first = model_->links()[shapes_[i].link].name;
-        report->second = model_->links()[shapes_[j].link].name;
+        report->first = shapeName(std::size_t(i));
+        report->second = shapeName(std::size_t(j));
       }
       return true;
     }

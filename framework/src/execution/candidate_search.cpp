@@ -1,5 +1,7 @@
 #include "fewgrasp/execution/candidate_search.h"
 
+#include "fewgrasp/execution/held_footprint.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -106,6 +108,7 @@ CandidateSearch findFeasibleGrasp(const std::vector<const DecodedGrasp*>& candid
       r.scene = &view;
       r.place = Eigen::Vector3d(target.xy.x(), target.xy.y(), place_z);
       r.seed = seed + std::uint64_t(s.plans++);
+      r.held_object = heldObject(view, g.pixel, *cmd);  // transport and place check what it carries
       const planning::PickPlacePlan plan = planner->planPickPlace(r);
       if (!plan.ok()) {
         why = fmt::format("plan failed ({}{}): {}", planning::toString(plan.status),

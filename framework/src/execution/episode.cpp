@@ -1,6 +1,7 @@
 #include "fewgrasp/execution/episode.h"
 
 #include "fewgrasp/core/error.h"
+#include "fewgrasp/execution/held_footprint.h"
 
 namespace fewgrasp::execution {
 
@@ -42,6 +43,12 @@ std::optional<planning::PickPlacePlan> planPick(const MotionPlanner* planner, co
   r.place = place;
   r.approach_only = approach_only;
   r.seed = seed;
+  // What it will carry, seen where the grasp is: transport and place then check it too.
+  const Eigen::Vector2d px = view.camera.robotToPixel(grasp.position);
+  PlanarGrasp at;
+  at.x = px.x();
+  at.y = px.y();
+  r.held_object = heldObject(view, at, grasp);
   return planner->planPickPlace(r);
 }
 

@@ -66,13 +66,16 @@ std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGr
   // Centroid and radius of the filled pixels' robot-frame positions, within the search circle.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> xy;
+  double top = 0;
   const Eigen::Vector2d tcp = command.position.head<2>();
   for (int y = 0; y < surface->roi.height; ++y)
     for (int x = 0; x < surface->roi.width; ++x) {
       if (!surface->mask.at<uchar>(y, x)) continue;
-      const Eigen::Vector2d p = surface->points[std::size_t(y * surface->roi.width + x)].head<2>();
+      const Eigen::Vector3d& p3 = surface->points[std::size_t(y * surface->roi.width + x)];
+      const Eigen::Vector2d p = p3.head<2>();
       if ((p - tcp).norm() > o.max_radius_m) continue;
       xy.push_back(p);
+      top = std::max(top, p3.z());
       sum += p;
     }
   if (xy.empty()) return std::nullopt;
@@ -80,7 +83,21 @@ std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGr
   const Eigen::Vector2d centroid = sum / double(xy.size());
   for (const auto& p : xy) f.radius_m = std::max(f.radius_m, (p - centroid).norm());
   f.centre_m = Eigen::Rotation2Dd(-command.yaw_rad) * (centroid - tcp);
+  f.top_m = top;
   return f;
+}
+
+std::optional<planning::HeldObject> heldObject(const RgbdImage& view, const PlanarGrasp& pixel,
+                                               const InstanceGrasp& command, const FootprintOptions& options) {
+  const auto f = heldFootprint(view, pixel, command, options);
+  if (!f) return std::nullopt;
+  planning::HeldObject h;
+  h.centre_xy = f->centre_m;
+  h.radius = f->radius_m + kHeldObjectMargin;
+  // It stood on the table (z = 0): everything from there up to its top comes along.
+  h.bottom_z = -command.position.z();
+  h.top_z = std::max(f->top_m, command.position.z() + 1e-3) - command.position.z();
+  return h;
 }
 
 Eigen::Vector2d tcpForObjectAt(const Eigen::Vector2d& object_xy, double place_yaw_rad, const HeldFootprint& f) {

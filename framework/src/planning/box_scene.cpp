@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>
+
 namespace fewgrasp::planning {
 
 std::vector<collision::BoxObstacle> generateBoxScene(Rng& rng, const robot::RobotConfig& config,
@@ -87,6 +89,17 @@ InstanceGrasp graspAcross(const collision::BoxObstacle& box, double depth) {
   g.width_m = box.size.x();
   g.score = 1.0;
   return g;
+}
+
+HeldObject heldBox(const collision::BoxObstacle& box, const InstanceGrasp& grasp) {
+  HeldObject h;
+  const Eigen::Vector2d offset = (box.pose.translation() - grasp.position).head<2>();
+  h.centre_xy = Eigen::Rotation2Dd(-grasp.yaw_rad) * offset;
+  // Every corner of the box's footprint, about its centre, whatever its yaw.
+  h.radius = 0.5 * box.size.head<2>().norm();
+  h.bottom_z = box.pose.translation().z() - 0.5 * box.size.z() - grasp.position.z();
+  h.top_z = box.pose.translation().z() + 0.5 * box.size.z() - grasp.position.z();
+  return h;
 }
 
 }  // namespace fewgrasp::planning

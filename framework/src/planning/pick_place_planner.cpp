@@ -12,6 +12,8 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
+#include <Eigen/Geometry>
+
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/core/random.h"
 #include "fewgrasp/planning/ompl_planners.h"
@@ -171,10 +173,39 @@ Eigen::Isometry3d PickPlacePlanner::flangeFor(const Eigen::Isometry3d& tcp) cons
 }
 
 collision::CollisionWorld PickPlacePlanner::sceneWorld(const RgbdImage* image, const InstanceGrasp* held) const {
+  return sceneWorld(image, held, nullptr);
+}
+
+collision::CollisionWorld PickPlacePlanner::sceneWorld(const RgbdImage* image, const InstanceGrasp* held,
+                                                       const HeldObject* object) const {
   if (!image) return fixed_world_;
   collision::Heightmap map = collision::buildHeightmap(*image, settings_.heightmap);
   if (held) map.clearRectangle(held->position.head<2>(), held->yaw_rad, settings_.held_clear_half);
+  if (held && object) {
+    // The footprint's square, one cell wider (a cell is cleared when its centre is inside).
+    const Eigen::Vector2d centre = held->position.head<2>() + Eigen::Rotation2Dd(held->yaw_rad) * object->centre_xy;
+    const double half = object->radius + settings_.heightmap.cell;
+    map.clearRectangle(centre, 0.0, Eigen::Vector2d(half, half));
+  }
   return fixed_world_.withScene(collision::heightmapBoxes(map, settings_.heightmap));
+}
+
+collision::CollisionWorld PickPlacePlanner::carryingWorld(const collision::CollisionWorld& world,
+                                                          const HeldObject& object, const InstanceGrasp& request_grasp,
+                                                          double tcp_yaw) const {
+  // The footprint centre in the robot frame's directions, then in the TCP frame of
+  // topDownTcp(tcp_yaw): x = (cos, sin), y = (sin, -cos), z down.
+  const Eigen::Vector2d d = Eigen::Rotation2Dd(request_grasp.yaw_rad) * object.centre_xy;
+  const double c = std::cos(tcp_yaw), s = std::sin(tcp_yaw);
+  collision::AttachedCylinder cyl;
+  cyl.name = "held object";
+  cyl.link = config_->model->links()[std::size_t(config_->model->tcpIndex())].name;
+  cyl.origin = Eigen::Isometry3d::Identity();
+  cyl.origin.translation() = Eigen::Vector3d(d.x() * c + d.y() * s, d.x() * s - d.y() * c,
+                                             -0.5 * (object.bottom_z + object.top_z));
+  cyl.radius = object.radius;
+  cyl.length = object.length();
+  return world.withAttached(cyl);
 }
 
 LegTrajectory PickPlacePlanner::timed(const std::string& name, const std::vector<ArmJoints>& path,
@@ -440,7 +471,14 @@ PickPlacePlan PickPlacePlanner::plan(const PickPlaceRequest& request, PlanStats*
   const ArmJoints q_grasp = descend.trajectory.points.back().q;
   InstanceGrasp held = grasp;
   held.yaw_rad = chosen->yaw;
-  const collision::CollisionWorld held_world = sceneWorld(request.scene, &held);
+  // The object relative to the grasp as held (the planner may have turned it by pi).
+  std::optional<HeldObject> as_held = request.held_object;
+  if (as_held) as_held->centre_xy = Eigen::Rotation2Dd(grasp.yaw_rad - held.yaw_rad) * as_held->centre_xy;
+  const HeldObject* object = as_held ? &*as_held : nullptr;
+  const collision::CollisionWorld held_world = sceneWorld(request.scene, &held, object);
+  // Transport and place carry the object: it must clear the bin, the clutter and the arm too.
+  const collision::CollisionWorld carry_world =
+      object ? carryingWorld(held_world, *object, held, held.yaw_rad) : held_world;
   LegTrajectory close;
   close.name = "close";
   close.points = {TrajectoryPoint{0.0, q_grasp, ArmJoints::Zero(), open},
@@ -470,18 +508,18 @@ PickPlacePlan PickPlacePlanner::plan(const PickPlaceRequest& request, PlanStats*
       if (place_failure.empty()) place_failure = "no IK within the joint limits above the place point";
       continue;
     }
-    if (held_world.inCollision(data, *q_pre, closed, &report)) {
+    if (carry_world.inCollision(data, *q_pre, closed, &report)) {
       place_status = PlanningStatus::GoalInCollision;
       place_failure = "pre-place pose collides (" + report.describe() + ")";
       continue;
     }
-    LegOutcome down = planCartesianLeg("place", held_world, *q_pre, topDownTcp(place, yaw), closed);
+    LegOutcome down = planCartesianLeg("place", carry_world, *q_pre, topDownTcp(place, yaw), closed);
     if (down.status != PlanningStatus::Success) {
       place_status = down.status;
       place_failure = down.reason;
       continue;
     }
-    LegOutcome transport = planJointLeg("transport", held_world, q_lift, *q_pre, closed, legSeed(), stats);
+    LegOutcome transport = planJointLeg("transport", carry_world, q_lift, *q_pre, closed, legSeed(), stats);
     if (transport.status != PlanningStatus::Success) return finish(transport.status, transport.reason, "transport");
     plan.legs.push_back(transport.trajectory);
     plan.legs.push_back(down.trajectory);

@@ -172,7 +172,9 @@ QuerySource boxSceneQueries(const robot::RobotConfig& config) {
     BenchmarkQuery q;
     q.image = renderBoxes(boxes, config.camera);
     q.objects = boxes.size();
-    q.grasp = graspAcross(boxes[std::size_t(pick.integer(0, std::int64_t(boxes.size()) - 1))]);
+    const collision::BoxObstacle& box = boxes[std::size_t(pick.integer(0, std::int64_t(boxes.size()) - 1))];
+    q.grasp = graspAcross(box);
+    q.held_object = heldBox(box, q.grasp);
     return q;
   };
 }
@@ -249,6 +251,7 @@ PlanBenchmarkResult runPlanBenchmark(const PickPlacePlanner& planner, const Plan
     req.scene = &query->image;
     req.seed = scene_seed;
     req.grasp = query->grasp;
+    req.held_object = query->held_object;
     PlanBenchmarkRun run;
     run.ik_feasible = ikFeasible(planner, planner.sceneWorld(&query->image), req.grasp);
 

@@ -28,6 +28,14 @@ struct CollisionReport {
   std::string describe() const { return collision ? first + " with " + second : "no collision"; }
 };
 
+/// A cylinder carried by the robot (a held object), fixed to one link.
+struct AttachedCylinder {
+  std::string name;  ///< how reports name it, e.g. "held object"
+  std::string link;  ///< the link it moves with (e.g. the TCP)
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< centre in the link frame, axis along its z
+  double radius = 0, length = 0;  ///< m, both > 0
+};
+
 /// Per-call workspace for CollisionWorld; one per thread.
 struct CollisionData {
   explicit CollisionData(const robot::RobotModel& model) : robot(model) {}
@@ -53,6 +61,12 @@ class CollisionWorld {
                                    double padding = 0.0);
   /// This world with other scene obstacles (robot geometry is shared, not copied).
   CollisionWorld withScene(const std::vector<BoxObstacle>& scene) const;
+  /// This world with `shape` carried by the robot: checked (inflated by the padding) against
+  /// every obstacle, with no allowed contacts, and against every link except those rigidly
+  /// attached to it: the links that no arm joint moves relative to `shape.link` (for a held
+  /// object, the wrist 3 link, flange, gripper and fingers; the object is between the fingers).
+  /// Throws InputError for an unknown link or a size that is not > 0.
+  CollisionWorld withAttached(const AttachedCylinder& shape) const;
 
   /// Full check: self collision plus every obstacle, for arm angles q and gripper opening.
   bool inCollision(CollisionData& data, const robot::JointVector& q, double opening,
@@ -76,10 +90,13 @@ class CollisionWorld {
     std::shared_ptr<const fcl::CollisionGeometry<double>> geometry;
     Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
     double radius = 0;  ///< bounding sphere about origin (with padding)
+    std::string name;   ///< an attached shape's name; empty for the link's own shapes
   };
   const std::vector<RobotShape>& robotShapes() const { return shapes_; }
   /// Enabled self-collision pairs as indices into robotShapes().
   const std::vector<std::pair<int, int>>& selfShapePairs() const { return self_pairs_; }
+  /// How reports name robot shape s: its link, or an attached shape's name.
+  const std::string& shapeName(std::size_t s) const;
   /// Whether robot shape s may touch obstacle o (an allowed contact).
   bool allowedContact(std::size_t s, std::size_t o) const { return skip_[s][o] != 0; }
   /// Poses of every robot shape in the base frame (after inCollision or poseShapes).

@@ -15,6 +15,7 @@
 
 #include "fewgrasp/core/grasp.h"
 #include "fewgrasp/core/rgbd_image.h"
+#include "fewgrasp/planning/planning_types.h"
 
 namespace fewgrasp::execution {
 
@@ -45,6 +46,7 @@ std::optional<RaisedSurface> raisedSurfaceAt(const RgbdImage& view, const Eigen:
 struct HeldFootprint {
   Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();  ///< footprint centroid
   double radius_m = 0;                                 ///< farthest footprint point from the centroid
+  double top_m = 0;                                    ///< highest footprint point above the table
 };
 
 /// Cuts the raised surface connected to `pixel` (the grasp in the image) out of `view`'s depth
@@ -52,6 +54,16 @@ struct HeldFootprint {
 /// nullopt when no raised surface is within `seed_search_px` of the grasp pixel.
 std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGrasp& pixel,
                                            const InstanceGrasp& command, const FootprintOptions& options = {});
+
+/// Allowance added to a held object's footprint radius for the planner: a pixel at the table
+/// is about 1 mm, and sides the top-down camera cannot see may reach a little further out.
+constexpr double kHeldObjectMargin = 0.005;
+
+/// The object under a grasp as the planner carries it (planning::HeldObject): the footprint's
+/// circle (plus kHeldObjectMargin) from the table up to the highest point seen, relative to
+/// `command`. nullopt when heldFootprint finds no raised surface.
+std::optional<planning::HeldObject> heldObject(const RgbdImage& view, const PlanarGrasp& pixel,
+                                               const InstanceGrasp& command, const FootprintOptions& options = {});
 
 /// The TCP position that puts a held object's footprint centroid at `object_xy` when the
 /// gripper is turned to `place_yaw_rad`.

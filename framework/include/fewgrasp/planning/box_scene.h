@@ -7,6 +7,7 @@
 #include "fewgrasp/core/grasp.h"
 #include "fewgrasp/core/random.h"
 #include "fewgrasp/core/rgbd_image.h"
+#include "fewgrasp/planning/planning_types.h"
 #include "fewgrasp/robot/robot_config.h"
 
 namespace fewgrasp::planning {
@@ -30,5 +31,9 @@ RgbdImage renderBoxes(const std::vector<collision::BoxObstacle>& boxes, const Ca
 /// A top-down grasp across the box's short horizontal side, `depth` below its top (at most
 /// half its height), 1 cm above the table at least.
 InstanceGrasp graspAcross(const collision::BoxObstacle& box, double depth = 0.02);
+
+/// The box as a held object (planning_types.h) for a grasp of it: the circle around its
+/// footprint, from its bottom to its top, relative to the grasp.
+HeldObject heldBox(const collision::BoxObstacle& box, const InstanceGrasp& grasp);
 
 }  // namespace fewgrasp::planning

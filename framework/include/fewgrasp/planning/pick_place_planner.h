@@ -67,6 +67,16 @@ class PickPlacePlanner {
   /// The fixed cell plus obstacles from the depth image (none if image is null); with
   /// `held` set, the region around that grasp is cleared first.
   collision::CollisionWorld sceneWorld(const RgbdImage* image, const InstanceGrasp* held = nullptr) const;
+  /// As above, and with `object` (relative to `held`, the grasp as executed) the whole
+  /// footprint of the object is cleared too: once lifted it is no obstacle to itself.
+  collision::CollisionWorld sceneWorld(const RgbdImage* image, const InstanceGrasp* held,
+                                       const HeldObject* object) const;
+  /// `world` with `object` attached to the TCP as a cylinder ("held object"), for a TCP that
+  /// closed on it at `held` (its yaw may be the request's turned by pi).
+  collision::CollisionWorld carryingWorld(const collision::CollisionWorld& world, const HeldObject& object,
+                                          const InstanceGrasp& request_grasp, double tcp_yaw) const;
+  /// Legs planned with the held object attached (when the request gives one).
+  static bool carriesObject(const std::string& leg) { return leg == "transport" || leg == "place"; }
 
   /// A timed joint-space leg from start to goal with the sampling planner.
   struct LegOutcome {

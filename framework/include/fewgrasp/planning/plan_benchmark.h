@@ -23,6 +23,8 @@ struct BenchmarkQuery {
   RgbdImage image;
   InstanceGrasp grasp;
   std::size_t objects = 0;  ///< objects in the scene, for reports
+  /// What the grasp lifts; the full pick and place carries it (see PickPlaceRequest).
+  std::optional<HeldObject> held_object;
 };
 
 /// Query `index` of a benchmark, whose scene is seeded by `scene_seed`; nullopt: this scene

@@ -47,6 +47,18 @@ struct LegTrajectory {
   double duration() const { return points.empty() ? 0.0 : points.back().time - points.front().time; }
 };
 
+/// The object in the gripper, as the planner checks it while carrying it (transport and place
+/// legs): an upright cylinder around the object's footprint, from its bottom to its top. Relative
+/// to the grasp: x along the grasp's yaw (the closing direction), y to its left, z up, origin at
+/// the grasp position (the TCP when the fingers close).
+struct HeldObject {
+  Eigen::Vector2d centre_xy = Eigen::Vector2d::Zero();  ///< footprint centre (m)
+  double radius = 0;                                    ///< footprint radius about centre_xy (m)
+  double bottom_z = 0;  ///< lowest point, relative to the grasp position (m; < 0 below it)
+  double top_z = 0;     ///< highest point (m)
+  double length() const { return top_z - bottom_z; }
+};
+
 /// Plan home -> pre-grasp -> descend -> close -> lift -> transport -> place for one grasp.
 struct PickPlaceRequest {
   InstanceGrasp grasp;               ///< TCP target, yaw of the closing direction, width
@@ -55,6 +67,10 @@ struct PickPlaceRequest {
   std::optional<ArmJoints> start;    ///< default: the robot's home
   std::optional<Eigen::Vector3d> place;  ///< TCP release point; default: above the bin centre
   bool approach_only = false;        ///< stop after "descend" (benchmarks, grasp-only tasks)
+  /// What the gripper will carry. Set: transport and place are planned (and validated) with
+  /// this shape attached to the tool, checked against every obstacle and the arm, and its whole
+  /// footprint is taken out of the scene's heightmap once held. Unset: only arm and gripper.
+  std::optional<HeldObject> held_object;
   std::uint64_t seed = 0;            ///< seeds the sampling planner: same seed, same plan
 };
 
