@@ -52,7 +52,8 @@ class DenseValidator {
 namespace fewgrasp::planning {
 class PickPlacePlanner;
 /// Validates every leg of a successful plan against the world it was planned in (the scene
-/// before the grasp; after "close", the scene with the held object cleared), and that each
+/// before the grasp; after "close", the scene with the held object cleared, and for transport
+/// and place the request's held object attached to the tool when it gives one), and that each
 /// leg starts where the previous one ended. States checked are summed.
 ValidationResult validatePlan(const PickPlacePlanner& planner, const PickPlaceRequest& request,
                               const PickPlacePlan& plan, const DenseValidator& validator);
