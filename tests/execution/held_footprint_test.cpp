@@ -82,5 +82,28 @@ TEST(HeldFootprint, TheTcpForAPlaceTargetPutsTheCentroidThere) {
   }
 }
 
+// What the planner carries: the footprint's circle (plus the margin) from the table, below
+// the grasp, up to the top seen, relative to the grasp.
+TEST(HeldFootprint, TheHeldObjectReachesFromTheTableToTheTopSeenAroundTheFootprint) {
+  const world::Renderer r(world::defaultCamera());
+  world::Scene s;
+  const world::Pose2 pose{0.50, 0.02, 0.4, 0.0};
+  s.add(block("bar", 0.14, 0.03, 0.05), pose);  // 5 cm tall
+  const RgbdImage view = r.render(s).image;
+  InstanceGrasp g = commandAt(pose, {0.055, 0});
+  g.position.z() = 0.03;  // 2 cm below the top
+  const auto h = heldObject(view, pixelOf(r, g), g);
+  ASSERT_TRUE(h);
+  EXPECT_NEAR(h->bottom_z, -0.03, 1e-12);
+  EXPECT_NEAR(h->top_z, 0.02, 0.002);
+  EXPECT_NEAR(h->centre_xy.norm(), 0.055, 0.004);
+  EXPECT_NEAR(h->radius, 0.072 + kHeldObjectMargin, 0.01);
+  EXPECT_GE(h->radius, 0.0715 + kHeldObjectMargin - 0.003);  // the bar's corners are inside, to the image's few mm
+  // Nothing raised under the grasp: nothing to carry.
+  InstanceGrasp bare = g;
+  bare.position.head<2>() = Eigen::Vector2d(0.35, -0.15);
+  EXPECT_FALSE(heldObject(view, pixelOf(r, bare), bare));
+}
+
 }  // namespace
 }  // namespace fewgrasp::execution
