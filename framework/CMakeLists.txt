@@ -85,3 +85,26 @@ set_target_properties(fewgrasp_export_weights PROPERTIES OUTPUT_NAME fewgrasp-ex
   BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(fewgrasp_export_weights PRIVATE fewgrasp_learning fewgrasp_warnings)
 install(TARGETS fewgrasp_export_weights RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# libfewgrasp_serve and `fewgrasp serve`: the local web app (docs/serve.md) over Debian's
+# cpp-httplib and nlohmann-json. Without them the program is built without the command.
+pkg_check_modules(cpp_httplib QUIET IMPORTED_TARGET cpp-httplib)
+find_package(nlohmann_json 3 QUIET)
+if(cpp_httplib_FOUND AND nlohmann_json_FOUND)
+  file(GLOB _serve_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/serve/*.cpp)
+  add_library(fewgrasp_serve STATIC ${_serve_sources})
+  target_link_libraries(fewgrasp_serve PUBLIC fewgrasp
+    PRIVATE PkgConfig::cpp_httplib nlohmann_json::nlohmann_json opencv::imgcodecs Threads::Threads fewgrasp_warnings)
+  target_link_libraries(fewgrasp_cli PRIVATE fewgrasp_serve)
+  target_compile_definitions(fewgrasp_cli PRIVATE FEWGRASP_HAVE_SERVE)
+  # The pages are copied beside the program's tree (share/fewgrasp/web), as they are installed,
+  # so `fewgrasp serve` finds them the same way in both.
+  add_custom_target(fewgrasp_web ALL
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/share/fewgrasp/web
+    COMMENT "Copying web/ to share/fewgrasp/web")
+  add_dependencies(fewgrasp_cli fewgrasp_web)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fewgrasp/web)
+  message(STATUS "fewgrasp: `fewgrasp serve` built (cpp-httplib ${cpp_httplib_VERSION})")
+else()
+  message(STATUS "fewgrasp: no cpp-httplib or nlohmann-json: `fewgrasp serve` is left out (apt-get install libcpp-httplib-dev nlohmann-json3-dev)")
+endif()

@@ -19,6 +19,8 @@ PACKAGES=(
   libgloo-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libspdlog-dev libfmt-dev
+  libcpp-httplib-dev nlohmann-json3-dev
+  chromium nodejs
 )
 
 missing=()
@@ -33,6 +35,17 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 else
   echo "setup: all ${#PACKAGES[@]} packages already installed"
+fi
+# The browser tests of `fewgrasp serve` (tests/serve/browser) drive chromium with puppeteer-core
+# from the npm registry. Debian's nodejs comes without npm (a separate package); a nodejs that
+# carries its own npm (NodeSource's) must not get Debian's.
+if ! command -v npm >/dev/null; then
+  SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends npm
+fi
+if [[ ! -d tests/serve/browser/node_modules/puppeteer-core ]]; then
+  (cd tests/serve/browser && npm ci --no-audit --no-fund --ignore-scripts) ||
+    echo "setup: npm ci failed in tests/serve/browser: the browser tests will be skipped"
 fi
 [[ ${1:-} == --deps ]] && exit 0
 

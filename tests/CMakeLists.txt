@@ -25,6 +25,8 @@ endfunction()
 set(FEWGRASP_FIXTURE_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 
 file(GLOB_RECURSE _test_lists LIST_DIRECTORIES false ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+# npm packages of the browser tests (tests/serve/browser/node_modules) may carry CMake files of their own.
+list(FILTER _test_lists EXCLUDE REGEX "/node_modules/")
 list(SORT _test_lists)
 foreach(_list IN LISTS _test_lists)
   get_filename_component(_dir ${_list} DIRECTORY)
