@@ -147,18 +147,20 @@
       redraw();
       return;
     }
-    const previous = l[D.target];
-    l[D.target] = { x: p.x, y: p.y, angle: previous ? previous.angle : 0, width: previous ? previous.width : 40 };
-    D.drag = { x: p.x, y: p.y, target: D.target, stem: D.stem };
+    const target = D.target, stem = D.stem;  // the probe answers later, perhaps after a key changed them
+    const previous = l[target];
+    l[target] = { x: p.x, y: p.y, angle: previous ? previous.angle : 0, width: previous ? previous.width : 40 };
+    D.drag = { x: p.x, y: p.y, target, stem };
     redraw();
     try {
-      const pr = await fg.get('/api/probe', { root: D.root, path: D.path, stem: D.stem, x: p.x.toFixed(2), y: p.y.toFixed(2) });
-      (D.probes[D.stem] = D.probes[D.stem] || {})[D.target] = pr;
-      const g = l[D.target]; g.width = clampWidth(g.width, pr);
+      const pr = await fg.get('/api/probe', { root: D.root, path: D.path, stem, x: p.x.toFixed(2), y: p.y.toFixed(2) });
+      (D.probes[stem] = D.probes[stem] || {})[target] = pr;
+      const g = D.labels[stem] && D.labels[stem][target];
+      if (g) g.width = clampWidth(g.width, pr);
       if (pr.object) {
-        $(`d-${D.target}-object`).value = pr.object.id;
-        $(`d-${D.target}-family`).value = pr.object.family;
-        if (pr.object.part) $(`d-${D.target}-part`).value = pr.object.part;
+        $(`d-${target}-object`).value = pr.object.id;
+        $(`d-${target}-family`).value = pr.object.family;
+        if (pr.object.part) $(`d-${target}-part`).value = pr.object.part;
       }
       redraw();
     } catch (e) { fg.message($('d-message'), e.message, 'error'); }

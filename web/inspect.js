@@ -54,6 +54,8 @@
       support: { root: Number($('i-support-root').value), path: $('i-support-path').value.trim() },
       query: { root: Number($('i-query-root').value), path: $('i-query-path').value.trim(), stem: $('i-query-stem').value },
     };
+    const task = $('i-support-task').value.trim();
+    if (task) body.support.task = task;
     fg.message(msg, `adapting ${body.policy}…`);
     try {
       const r = await fg.post('/api/inspect', body);

@@ -42,6 +42,7 @@ await withBrowser(program, ['--data', dataset, '--out', out], async (page, url) 
     // The probe names the labelled object under the click.
     await page.waitForFunction((id) => document.getElementById('d-o2-object').value === id, { timeout: 10000 }, truth[stem][1].object);
   }
+  await page.waitForFunction((id) => document.getElementById('d-o1-object').value === id, { timeout: 10000 }, truth.s01[0].object);
   const shots = await page.$$eval('#d-shots li', (lis) => lis.map((li) => li.textContent));
   expect(JSON.stringify(shots) === JSON.stringify(stems), `both frames are listed as demonstrated (${shots})`);
   // Undo takes back the last change, and the grasp is put back by dragging again.

@@ -1,5 +1,5 @@
-// The Inspect page in headless Chromium: adapt IGML-P on a dataset task's support set, predict
-// on one of its queries, and the overlay images and decoded grasps appear; then IGML-PN beside it.
+// The Inspect page in headless Chromium: adapt IGML-P on a dataset task's support set (test1/task_000
+// of the tiny dataset), predict on one of its queries, and the overlay images and decoded grasps appear; then IGML-PN beside it.
 import fs from 'node:fs';
 import path from 'node:path';
 import { expect, here, screenshot, withBrowser } from './harness.mjs';
@@ -13,7 +13,8 @@ await withBrowser(program, ['--data', dataset, '--out', out, '--policies', path.
   await page.waitForFunction(() => document.querySelectorAll('#i-policy option').length === 2);
   await page.select('#i-support-root', '0');
   await page.select('#i-query-root', '0');
-  await page.type('#i-support-path', '');
+  await page.type('#i-support-task', 'test1/task_000');
+  expect(await page.$eval('#page-demonstrate', (el) => el.offsetParent === null), 'the Demonstrate page is hidden');
   await page.type('#i-query-path', 'test1/task_000');
   await page.keyboard.press('Tab');  // change event: the query's frames are listed
   await page.waitForFunction(() => [...document.querySelectorAll('#i-query-stem option')].some((o) => o.textContent === 'q00'));
