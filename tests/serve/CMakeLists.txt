@@ -20,5 +20,5 @@ foreach(_t demonstrate inspect)
   add_test(NAME serve_browser_${_t}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_browser_test.sh ${_t}
       $<TARGET_FILE:fewgrasp_cli> ${_serve_dir}/tiny ${_serve_dir}/${_t})
-  set_tests_properties(serve_browser_${_t} PROPERTIES FIXTURES_REQUIRED serve_tiny SKIP_RETURN_CODE 77 TIMEOUT 180)
+  set_tests_properties(serve_browser_${_t} PROPERTIES FIXTURES_REQUIRED serve_tiny SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()

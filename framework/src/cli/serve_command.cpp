@@ -54,7 +54,9 @@ void addServeCommand(CLI::App& app, const GlobalOptions&) {
       ->check(CLI::Range(std::size_t(1024), std::size_t(1) << 30))->capture_default_str();
   cmd->callback([opts] {
     if (opts->web_root.empty()) opts->web_root = defaultWebRoot();
-    serve::WebServer server(*opts, registry());
+    // Loading every plugin (Torch among them) takes seconds; without policies none is needed.
+    static const plugin::Registry no_plugins{std::vector<fs::path>{}};
+    serve::WebServer server(*opts, opts->policies.empty() ? no_plugins : registry());
     std::signal(SIGINT, stopOnSignal);
     std::signal(SIGTERM, stopOnSignal);
     std::cout << "fewgrasp serve: http://" << (opts->host == "0.0.0.0" ? "127.0.0.1" : opts->host) << ":" << server.port()

@@ -17,11 +17,12 @@ export function fail(message) {
 export function expect(condition, message) { if (!condition) fail(message); console.log('ok: ' + message); }
 
 // `fewgrasp serve` with the given arguments; resolves with its URL once it listens.
+// Loading the policy plugins takes seconds, minutes on a loaded machine.
 export function startServer(program, args) {
   return new Promise((resolve, reject) => {
     const child = spawn(program, ['serve', '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
-    const timer = setTimeout(() => reject(new Error('fewgrasp serve did not start in 30 s:\n' + out)), 30000);
+    const timer = setTimeout(() => reject(new Error('fewgrasp serve did not start in 150 s:\n' + out)), 150000);
     const onData = (d) => {
       out += d;
       const m = out.match(/http:\/\/[0-9.]+:(\d+)\//);

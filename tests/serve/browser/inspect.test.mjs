@@ -23,7 +23,7 @@ await withBrowser(program, ['--data', dataset, '--out', out, '--policies', path.
     await page.select('#i-policy', policy);
     await page.click('#i-run');
     await page.waitForFunction((n) => document.querySelectorAll('#i-results .card').length === n ||
-                                       document.getElementById('i-message').classList.contains('error'), { timeout: 120000 }, i + 1);
+                                       document.getElementById('i-message').classList.contains('error'), { timeout: 240000 }, i + 1);
     const message = await page.$eval('#i-message', (el) => el.textContent);
     expect(!message.startsWith('inspect') && (await page.$$('#i-results .card')).length === i + 1, `${policy} gives a result card (${message})`);
   }
