@@ -15,15 +15,24 @@
     } catch (e) { fg.message($('i-message'), e.message, 'error'); }
   }
 
+  function approachLine(a) {
+    if (!a) return '';
+    const legs = (a.legs || []).map((l) => l.name).join(' → ');
+    return `<div class="hint approach">UR5 approach to o${(a.branch ?? 0) + 1}: ${a.status}` +
+      (a.status === 'success' ? ` (${legs}; TCP path ${a.tcp_path_m.toFixed(2)} m, planned in ${(a.planning_s * 1000).toFixed(0)} ms)` : `: ${a.reason}`) + '</div>';
+  }
+
   function card(r) {
     const div = document.createElement('div');
     div.className = 'card';
     const views = [['grasps', r.overlay]];
+    if (r.approach && r.approach.image) views.push(['approach', r.approach.image]);
     for (const b of r.branches)
       for (const [k, name] of [['heat', 'confidence'], ['orientation', 'angle'], ['width', 'opening']])
         views.push([`o${b.branch + 1} ${name}`, b[k]]);
     div.innerHTML = `<h3>${r.policy}</h3><div class="hint">${r.encoding}, maps ${r.map_size[0]}×${r.map_size[1]};
-      adapt ${(r.adapt_s * 1000).toFixed(0)} ms, predict ${(r.predict_s * 1000).toFixed(0)} ms</div><div class="views"></div>`;
+      adapt ${(r.adapt_s * 1000).toFixed(0)} ms, predict ${(r.predict_s * 1000).toFixed(0)} ms</div>${approachLine(r.approach)}
+      <div class="views"></div>`;
     const img = document.createElement('img');
     img.className = 'overlay'; img.alt = r.policy + ' maps';
     const bar = div.querySelector('.views');
@@ -34,7 +43,7 @@
       bar.appendChild(b);
     }
     div.appendChild(img);
-    bar.children[views.length > 1 ? 1 : 0].click();  // o1's confidence first
+    ([...bar.children].find((b) => b.textContent === 'o1 confidence') || bar.children[0]).click();
     const rows = r.grasps.map((g) => `<tr><td>o${g.branch + 1}</td><td>${g.x.toFixed(1)}</td><td>${g.y.toFixed(1)}</td>
       <td>${g.angle.toFixed(1)}</td><td>${g.width.toFixed(1)}</td><td>${g.score.toFixed(3)}</td>
       <td>${g.robot.x.toFixed(3)}, ${g.robot.y.toFixed(3)}, ${g.robot.z.toFixed(3)}</td><td>${(g.robot.width_m * 1000).toFixed(1)}</td></tr>`);

@@ -6,8 +6,9 @@ endif()
 pkg_check_modules(cpp_httplib REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(nlohmann_json 3 REQUIRED)
 fewgrasp_add_test(test_serve SOURCES
-  confined_paths_test.cpp image_upload_test.cpp web_server_test.cpp serve_fixture.cpp
+  confined_paths_test.cpp image_upload_test.cpp web_server_test.cpp serve_command_test.cpp serve_fixture.cpp
   LIBRARIES fewgrasp_serve PkgConfig::cpp_httplib nlohmann_json::nlohmann_json opencv::imgcodecs)
+add_dependencies(test_serve fewgrasp_cli)
 
 # The browser tests drive the web app in Debian's chromium through puppeteer-core (npm ci in
 # browser/, done by scripts/setup.sh). run_browser_test.sh exits 77 (skipped, with the reason)

@@ -49,14 +49,17 @@ void addServeCommand(CLI::App& app, const GlobalOptions&) {
   cmd->add_option("--policies", opts->policies,
                   "A compare config (e.g. examples/compare/learned.yaml) whose policies the Inspect page offers")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--planner", opts->planner,
+                  "A planner plugin (e.g. ompl_ur5, default parameters): the Inspect page draws its planned UR5 approach "
+                  "to the best grasp");
   cmd->add_option("--web", opts->web_root, "Folder of the pages (default: share/fewgrasp/web of this program's tree)");
   cmd->add_option("--max-body", opts->max_body_bytes, "Largest request body in bytes (uploads, saves)")
       ->check(CLI::Range(std::size_t(1024), std::size_t(1) << 30))->capture_default_str();
   cmd->callback([opts] {
     if (opts->web_root.empty()) opts->web_root = defaultWebRoot();
-    // Loading every plugin (Torch among them) takes seconds; without policies none is needed.
+    // Loading every plugin (Torch among them) takes seconds; without policies or planner none is needed.
     static const plugin::Registry no_plugins{std::vector<fs::path>{}};
-    serve::WebServer server(*opts, opts->policies.empty() ? no_plugins : registry());
+    serve::WebServer server(*opts, opts->policies.empty() && opts->planner.empty() ? no_plugins : registry());
     std::signal(SIGINT, stopOnSignal);
     std::signal(SIGTERM, stopOnSignal);
     std::cout << "fewgrasp serve: http://" << (opts->host == "0.0.0.0" ? "127.0.0.1" : opts->host) << ":" << server.port()

@@ -1,9 +1,12 @@
 // The Inspect page's API: adapt a policy on a support set, predict on a query, show its maps.
 #include <chrono>
 
+#include <opencv2/imgproc.hpp>
+
 #include "fewgrasp/core/error.h"
 #include "fewgrasp/dataset/dataset.h"
 #include "fewgrasp/serve/map_views.h"
+#include "fewgrasp/robot/robot_model.h"
 #include "fewgrasp/serve/recording.h"
 #include "server_state.h"
 
@@ -41,6 +44,35 @@ SupportSet supportOf(const fs::path& dir, const Json& request, int shots) {
         return t.supportSet(shots, d.camera());
       }
   throw InputError("inspect: " + dir.string() + " has no task with support examples" + (want.empty() ? "" : " named '" + want + "'"));
+}
+
+// Plans the UR5's approach (home -> pre-grasp -> descend) to the best decoded grasp and draws
+// the TCP path of each leg over `overlay`, projected with the query's camera.
+Json approachOf(const ServerState& s, const std::vector<DecodedGrasp>& grasps, const RgbdImage& query, cv::Mat& overlay) {
+  const DecodedGrasp* best = nullptr;
+  for (const auto& g : grasps)
+    if (!best || g.pixel.score > best->pixel.score) best = &g;
+  if (!best) return {{"status", "no grasp"}, {"reason", "the decoder found no grasp to approach"}};
+  planning::PickPlaceRequest request;
+  request.grasp = best->robot;
+  request.scene = &query;
+  request.approach_only = true;
+  const planning::PickPlacePlan plan = s.planner->planPickPlace(request);
+  Json legs = Json::array();
+  const std::array<cv::Scalar, 3> colours = {cv::Scalar(255, 202, 40), cv::Scalar(0, 230, 118), cv::Scalar(255, 64, 129)};
+  for (std::size_t l = 0; l < plan.legs.size(); ++l) {
+    std::vector<cv::Point> path;
+    for (const auto& p : plan.legs[l].points) {
+      const Eigen::Vector3d tcp = robot::tcpPose(*s.robot, p.q).translation();
+      if (query.camera.depthOf(tcp) <= 0) continue;  // behind the camera: not in the picture
+      const Eigen::Vector2d px = query.camera.robotToPixel(tcp);
+      path.emplace_back(int(std::lround(px.x())), int(std::lround(px.y())));
+    }
+    if (path.size() > 1) cv::polylines(overlay, path, false, colours[l % colours.size()], 2, cv::LINE_AA);
+    legs.push_back({{"name", plan.legs[l].name}, {"points", plan.legs[l].points.size()}});
+  }
+  return {{"status", planning::toString(plan.status)}, {"reason", plan.reason}, {"branch", best->branch},
+          {"planning_s", plan.planning_seconds}, {"tcp_path_m", plan.tcp_path_length}, {"legs", legs}};
 }
 
 }  // namespace
@@ -82,10 +114,17 @@ void addInspectRoutes(ServerState& s) {
                            {"width", g.pixel.width_px}, {"score", g.pixel.score},
                            {"robot", {{"x", g.robot.position.x()}, {"y", g.robot.position.y()}, {"z", g.robot.position.z()},
                                       {"yaw_deg", g.robot.yaw_rad * 180.0 / M_PI}, {"width_m", g.robot.width_m}}}});
-      replyJson(res, {{"policy", label}, {"needs_support", policy->info().needs_support},
-                      {"encoding", maps.encoding == MapEncoding::GraspPrimitives ? "grasp primitives" : "quality, angle, width"},
-                      {"map_size", {maps.cols(), maps.rows()}}, {"adapt_s", adapt_s}, {"predict_s", predict_s},
-                      {"branches", branches}, {"grasps", decoded}, {"overlay", pngDataUrl(encodePng(graspsOverlay(query, grasps)))}});
+      cv::Mat overlay = graspsOverlay(query, grasps);
+      Json out = {{"policy", label}, {"needs_support", policy->info().needs_support},
+                  {"encoding", maps.encoding == MapEncoding::GraspPrimitives ? "grasp primitives" : "quality, angle, width"},
+                  {"map_size", {maps.cols(), maps.rows()}}, {"adapt_s", adapt_s}, {"predict_s", predict_s},
+                  {"branches", branches}, {"grasps", decoded}, {"overlay", pngDataUrl(encodePng(overlay))}};
+      if (s.planner) {
+        cv::Mat approach = overlay.clone();
+        out["approach"] = approachOf(s, grasps, query, approach);
+        out["approach"]["image"] = pngDataUrl(encodePng(approach));
+      }
+      replyJson(res, out);
     });
   });
 }

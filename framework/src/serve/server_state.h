@@ -7,7 +7,9 @@
 
 #include "fewgrasp/decoder/decoder.h"
 #include "fewgrasp/evaluation/compare_config.h"
+#include "fewgrasp/planning/motion_planner.h"
 #include "fewgrasp/policy/policy.h"
+#include "fewgrasp/robot/robot_config.h"
 #include "fewgrasp/serve/confined_paths.h"
 #include "fewgrasp/serve/web_server.h"
 
@@ -27,6 +29,9 @@ struct ServerState {
   const plugin::Registry& registry;
   ConfinedPaths paths;
   std::vector<evaluation::ComparedPolicy> policies;
+  /// The approach planner and the robot whose TCP path is drawn (both null without --planner).
+  std::shared_ptr<MotionPlanner> planner;
+  std::shared_ptr<const robot::RobotModel> robot;
   /// Guards the policy instances (one thread at a time, policy/policy.h) and their cache.
   std::mutex policy_mutex;
   std::map<std::string, std::pair<std::shared_ptr<Policy>, std::shared_ptr<Decoder>>> instances;

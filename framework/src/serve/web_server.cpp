@@ -13,6 +13,14 @@ namespace detail {
 ServerState::ServerState(ServeOptions o, const plugin::Registry& r)
     : options(std::move(o)), registry(r), paths(options.data, options.out) {
   if (!options.policies.empty()) policies = evaluation::loadCompareConfig(options.policies, registry).policies;
+  if (!options.planner.empty()) {
+    const plugin::PluginEntry& e = registry.find(plugin::PluginKind::Planner, options.planner);
+    const plugin::Params params = plugin::Params::defaults(e.registration.params);
+    planner = registry.create<MotionPlanner>(options.planner, params);
+    // The TCP path is drawn with the robot the planner plans for (its `robot` parameter when it has one).
+    const auto file = params.has("robot") ? params.path("robot") : robot::RobotConfig::defaultUr5File();
+    robot = robot::RobotConfig::load(file).model;
+  }
 }
 
 void replyJson(httplib::Response& res, const Json& body, int status) {

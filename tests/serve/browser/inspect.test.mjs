@@ -8,7 +8,7 @@ const [program, dataset, out] = process.argv.slice(2);
 fs.rmSync(out, { recursive: true, force: true });
 fs.mkdirSync(out, { recursive: true });
 
-await withBrowser(program, ['--data', dataset, '--out', out, '--policies', path.join(here, 'policies.yaml')], async (page, url) => {
+await withBrowser(program, ['--data', dataset, '--out', out, '--policies', path.join(here, 'policies.yaml'), '--planner', 'ompl_ur5'], async (page, url) => {
   await page.goto(url + '#inspect');
   await page.waitForFunction(() => document.querySelectorAll('#i-policy option').length === 2);
   await page.select('#i-support-root', '0');
@@ -43,5 +43,11 @@ await withBrowser(program, ['--data', dataset, '--out', out, '--policies', path.
   await page.evaluate(() => [...document.querySelectorAll('#i-results .card:first-child .views button')].find((b) => b.textContent === 'grasps').click());
   const after = await page.$eval('#i-results .card img.overlay', (im) => im.src);
   expect(before !== after, 'the grasps view replaces the confidence view');
+  // The planned UR5 approach to the best grasp: a line saying how it went, and its picture.
+  const approach = await page.$eval('#i-results .card:first-child .approach', (el) => el.textContent);
+  expect(/UR5 approach to o[12]: (success \(.*descend.*\)|\w+: .+)/.test(approach), 'the approach is reported: ' + approach);
+  const views = await page.$$eval('#i-results .card:first-child .views button', (bs) => bs.map((b) => b.textContent));
+  expect(views.includes('approach'), 'the approach can be shown over the scene');
+  await page.evaluate(() => [...document.querySelectorAll('#i-results .card:first-child .views button')].find((b) => b.textContent === 'approach').click());
   await screenshot(page, 'serve_inspect.png');
 });

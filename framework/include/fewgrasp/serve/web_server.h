@@ -21,6 +21,9 @@ struct ServeOptions {
   /// empty = no policies.
   std::filesystem::path policies;
   std::size_t max_body_bytes = 32u << 20;    ///< larger requests are refused (413, with a message)
+  /// A planner plugin (kind planner, default parameters) that plans the UR5's approach to the
+  /// best decoded grasp, drawn over the query; empty = no approach.
+  std::string planner;
 };
 
 /// The HTTP server: static pages from web_root, a JSON API under /api (docs/serve.md). Bad
