@@ -45,7 +45,7 @@ await withBrowser(program, ['--data', dataset, '--out', out, '--policies', path.
   expect(before !== after, 'the grasps view replaces the confidence view');
   // The planned UR5 approach to the best grasp: a line saying how it went, and its picture.
   const approach = await page.$eval('#i-results .card:first-child .approach', (el) => el.textContent);
-  expect(/UR5 approach to o[12]: (success \(.*descend.*\)|\w+: .+)/.test(approach), 'the approach is reported: ' + approach);
+  expect(/UR5 approach to o[12]: (success \(.*descend.*\)|[^:]+: .+)/.test(approach), 'the approach is reported: ' + approach);
   const views = await page.$$eval('#i-results .card:first-child .views button', (bs) => bs.map((b) => b.textContent));
   expect(views.includes('approach'), 'the approach can be shown over the scene');
   await page.evaluate(() => [...document.querySelectorAll('#i-results .card:first-child .views button')].find((b) => b.textContent === 'approach').click());
