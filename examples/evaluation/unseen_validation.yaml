@@ -1,6 +1,7 @@
 # Settings for novel shapes chosen on the unseen-family validation split (val_unseen: the four
 # held-out validation families), never on the unseen test sets: the shipped IGML-P with the
-# object-level appearance matching alone, and with point-level part contrast at two strengths.
+# object-level appearance matching alone, with point-level part contrast at two strengths, with
+# five inner steps at test time plus contrast 30 (docs/RESULTS.md, "Issue 22, continued").
 #   fewgrasp dataset generate examples/datasets/default.yaml --out build-igml/datasets/default
 #   fewgrasp eval examples/evaluation/unseen_validation.yaml
 # Paths are relative to this file.
@@ -19,6 +20,9 @@ policies:
   - name: IGML-P contrast 30
     plugin: igml_p
     params: { checkpoint: ../../plugins/policy/igml/models/igml_p.pt, part_contrast: 30 }
+  - name: IGML-P inner 5 contrast 30
+    plugin: igml_p
+    params: { checkpoint: ../../plugins/policy/igml/models/igml_p.pt, inner_steps: 5, part_contrast: 30 }
   - name: IGML-P gamma 8
     plugin: igml_p
     params: { checkpoint: ../../plugins/policy/igml/models/igml_p.pt, appearance_gamma: 8 }

@@ -3,8 +3,10 @@
 # designated part is drawn at random, half of the examples in varied looks), five support images
 # per task, validated on val_unseen (4 families that no training task uses), never on the unseen
 # test splits. Weights of every 100th step from step 5 000 on are averaged into final.pt.
+# It starts from the two-stage model, which the three-stage one has replaced in the repository:
+#   git show 6afcd79:plugins/policy/igml/models/igml_p.pt > build-igml/train/igml_p_stage2_6afcd79.pt
 #   fewgrasp dataset generate examples/datasets/default.yaml --out build-igml/datasets/default
-#   fewgrasp train examples/training/igml_p_compact_unseen.yaml --threads 1
+#   fewgrasp train examples/training/igml_p_compact_unseen.yaml --threads 1   # 1 h 47 min beside other work (2026-12-18)
 # Each validation's weights are kept in validated/step_N.pt (save_validated) to choose by val_unseen.
 # Paths are relative to this file.
 seed: 1
@@ -26,7 +28,7 @@ policy:
     adaptive_nu: 0.0
 training:
   dataset: ../../build-igml/datasets/default
-  init_checkpoint: ../../plugins/policy/igml/models/igml_p.pt
+  init_checkpoint: ../../build-igml/train/igml_p_stage2_6afcd79.pt
   steps: 20000
   average_from: 5000       # every 100th step's weights from here on go into final.pt's mean
   average_every: 100
