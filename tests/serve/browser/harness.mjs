@@ -21,8 +21,14 @@ export function expect(condition, message) { if (!condition) fail(message); cons
 export function startServer(program, args) {
   return new Promise((resolve, reject) => {
     const child = spawn(program, ['serve', '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+    // However this test process ends (a failure, an exception, a timeout), the server goes with it:
+    // servers of earlier runs were once found still running after the test.
+    process.on('exit', () => { if (child.exitCode === null && child.signalCode === null) child.kill('SIGKILL'); });
     let out = '';
-    const timer = setTimeout(() => reject(new Error('fewgrasp serve did not start in 150 s:\n' + out)), 150000);
+    const timer = setTimeout(() => {
+      child.kill('SIGKILL');
+      reject(new Error('fewgrasp serve did not start in 150 s:\n' + out));
+    }, 150000);
     const onData = (d) => {
       out += d;
       const m = out.match(/http:\/\/[0-9.]+:(\d+)\//);
@@ -31,6 +37,16 @@ export function startServer(program, args) {
     child.stdout.on('data', onData);
     child.stderr.on('data', (d) => { out += d; process.stderr.write(d); });
     child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`fewgrasp serve exited with ${code}:\n${out}`)); });
+  });
+}
+
+// SIGTERM, then SIGKILL if the server has not exited within 5 s.
+function stopServer(child) {
+  if (child.exitCode !== null || child.signalCode !== null) return Promise.resolve();
+  return new Promise((resolve) => {
+    const force = setTimeout(() => child.kill('SIGKILL'), 5000);
+    child.once('exit', () => { clearTimeout(force); resolve(); });
+    child.kill('SIGTERM');
   });
 }
 
@@ -49,7 +65,7 @@ export async function withBrowser(program, serveArgs, body) {
     await body(page, url);
   } finally {
     await browser.close();
-    child.kill('SIGTERM');
+    await stopServer(child);
   }
 }
 
