@@ -3,26 +3,21 @@
 // the weights one process trains with the same meta-batch; a run resumes with another number of
 // workers; a worker that dies, or never comes, makes the others stop with a clear error.
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "child_process.h"
 
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/dataset/generator.h"
 #include "fewgrasp/learning/checkpoint.h"
 #include "fewgrasp/learning/distributed.h"
 #include "fewgrasp/world/world_config.h"
-
-extern char** environ;
 
 namespace fewgrasp::igml {
 namespace {
@@ -71,57 +66,17 @@ fs::path config(const std::string& name, int tasks_per_step, int steps) {
   return file;
 }
 
-/// Starts `fewgrasp ARGS` with `env` added to this environment, its output going to `log`.
-pid_t start(const std::vector<std::string>& args, const std::vector<std::string>& env, const fs::path& log) {
-  std::vector<std::string> argv_s{std::string(FEWGRASP_BINARY_DIR) + "/bin/fewgrasp"};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::vector<std::string> env_s;
-  for (char** e = environ; *e; ++e) env_s.emplace_back(*e);
-  env_s.insert(env_s.end(), env.begin(), env.end());
-  std::vector<char*> envp;
-  for (auto& e : env_s) envp.push_back(e.data());
-  envp.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + argv_s[0]);
-  return pid;
-}
-
-/// The exit code of `pid`, or -1 if it was killed or is still running after `limit` (then killed).
-int finish(pid_t pid, std::chrono::seconds limit) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  int status = 0;
-  while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string text(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using test::fileText;
+using test::finishWithin;
+using test::startFewgrasp;
 
 /// Runs `fewgrasp train CONFIG --output OUT ARGS...` to its end; its output on failure.
 void train(const fs::path& cfg, const fs::path& out, const std::vector<std::string>& more = {}) {
   std::vector<std::string> args{"train", cfg.string(), "--output", out.string()};
   args.insert(args.end(), more.begin(), more.end());
   const fs::path log = out.string() + ".log";
-  const int rc = finish(start(args, {}, log), std::chrono::seconds(300));
-  ASSERT_EQ(rc, 0) << text(log);
+  const int rc = finishWithin(startFewgrasp(args, {}, log), std::chrono::seconds(300));
+  ASSERT_EQ(rc, 0) << fileText(log);
 }
 
 /// Every weight and learned rate of a checkpoint (optimiser state left out), in order.
@@ -152,7 +107,7 @@ TEST(IgmlDistributed, TwoWorkersWithAMetaBatchOf2BTrainTheWeightsOfOneProcessWit
   train(config("batch2", 2, 3), root() / "half");
   EXPECT_GT(maxDifference(one, weightsOf(root() / "half" / "final.pt")), 1e-4);
   // Only rank 0 reports: the summary is printed once.
-  const std::string log = text(root() / "two.log");
+  const std::string log = fileText(root() / "two.log");
   EXPECT_EQ(log.find("trained 'igml_p'"), log.rfind("trained 'igml_p'")) << log;
   EXPECT_THAT(log, HasSubstr("in collectives"));
 }
@@ -176,19 +131,19 @@ TEST(IgmlDistributed, AWorkerThatDiesMakesTheOtherStopWithAClearError) {
   const fs::path cfg = config("long", 2, 100000), out = root() / "dies";
   const std::vector<std::string> args{"train", cfg.string(), "--output", out.string(), "--dist-timeout", "60"};
   const std::string store = "FEWGRASP_STORE_FILE=" + (root() / "dies_store").string();
-  const pid_t rank0 = start(args, {"RANK=0", "WORLD_SIZE=2", store}, root() / "dies_rank0.log");
-  const pid_t rank1 = start(args, {"RANK=1", "WORLD_SIZE=2", store}, root() / "dies_rank1.log");
+  const pid_t rank0 = startFewgrasp(args, {"RANK=0", "WORLD_SIZE=2", store}, root() / "dies_rank0.log");
+  const pid_t rank1 = startFewgrasp(args, {"RANK=1", "WORLD_SIZE=2", store}, root() / "dies_rank1.log");
   // Both are training once rank 0 has written the checkpoint of step 1.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(180);
   while (!fs::exists(out / "last.pt") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(fs::exists(out / "last.pt")) << text(root() / "dies_rank0.log");
+  ASSERT_TRUE(fs::exists(out / "last.pt")) << fileText(root() / "dies_rank0.log");
   ::kill(rank1, SIGKILL);
-  finish(rank1, std::chrono::seconds(10));
+  finishWithin(rank1, std::chrono::seconds(10));
   const auto t0 = std::chrono::steady_clock::now();
-  const int rc = finish(rank0, std::chrono::seconds(120));
+  const int rc = finishWithin(rank0, std::chrono::seconds(120));
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string log = text(root() / "dies_rank0.log");
+  const std::string log = fileText(root() / "dies_rank0.log");
   EXPECT_EQ(rc, 1) << log;
   EXPECT_LT(waited, 90.0) << "rank 0 should stop within its 60 s timeout, not hang";
   EXPECT_THAT(log, HasSubstr("rank 0 of 2: summing the meta-gradient of step")) << log;
@@ -199,11 +154,11 @@ TEST(IgmlDistributed, AWorkerWhosePeerNeverComesGivesUpAfterItsTimeout) {
   if (!learning::ProcessGroup::available()) GTEST_SKIP() << "built without c10d Gloo";
   const fs::path cfg = config("alone", 2, 4), log = root() / "alone.log";
   const std::string store = "FEWGRASP_STORE_FILE=" + (root() / "alone_store").string();
-  const pid_t pid = start({"train", cfg.string(), "--output", (root() / "alone").string(), "--dist-timeout", "3"},
+  const pid_t pid = startFewgrasp({"train", cfg.string(), "--output", (root() / "alone").string(), "--dist-timeout", "3"},
                           {"RANK=0", "WORLD_SIZE=2", store}, log);
-  EXPECT_EQ(finish(pid, std::chrono::seconds(60)), 1) << text(log);
-  EXPECT_THAT(text(log), HasSubstr("rank 0 of 2: could not join the others through the file store"));
-  EXPECT_THAT(text(log), HasSubstr("within 3 s"));
+  EXPECT_EQ(finishWithin(pid, std::chrono::seconds(60)), 1) << fileText(log);
+  EXPECT_THAT(fileText(log), HasSubstr("rank 0 of 2: could not join the others through the file store"));
+  EXPECT_THAT(fileText(log), HasSubstr("within 3 s"));
 }
 
 TEST(IgmlDistributed, NprocInsideALaunchedWorkerIsAnError) {
@@ -211,10 +166,10 @@ TEST(IgmlDistributed, NprocInsideALaunchedWorkerIsAnError) {
   const fs::path folder = fs::temp_directory_path() / ("fewgrasp_igml_nested_" + std::to_string(::getpid()));
   fs::create_directories(folder);
   writeTextAtomically(folder / "train.yaml", "seed: 1\n");
-  const pid_t pid = start({"train", (folder / "train.yaml").string(), "--output", (folder / "out").string(), "--nproc", "2"},
+  const pid_t pid = startFewgrasp({"train", (folder / "train.yaml").string(), "--output", (folder / "out").string(), "--nproc", "2"},
                           {"WORLD_SIZE=2", "RANK=0"}, folder / "log");
-  EXPECT_EQ(finish(pid, std::chrono::seconds(60)), 1);
-  EXPECT_THAT(text(folder / "log"), HasSubstr("--nproc 2 with WORLD_SIZE = 2 already set"));
+  EXPECT_EQ(finishWithin(pid, std::chrono::seconds(60)), 1);
+  EXPECT_THAT(fileText(folder / "log"), HasSubstr("--nproc 2 with WORLD_SIZE = 2 already set"));
   fs::remove_all(folder);
 }
 
