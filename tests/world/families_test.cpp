@@ -165,3 +165,49 @@ TEST(Part, DomeTopIsHighestAtTheCentreAndZeroAtTheRim) {
   EXPECT_FALSE(p.topAt({0.031, 0}).has_value());
   EXPECT_NEAR(p.volume(), p.area() * 0.05 * 2.0 / 3.0, 1e-12);
 }
+
+namespace {
+// The inside of a box: the extent of its floor part.
+Eigen::Vector2d insideOf(const ObjectModel& box) {
+  for (const auto& p : box.parts)
+    if (p.name == "floor") {
+      Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+      for (const auto& v : p.outline) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+      return hi - lo;
+    }
+  return Eigen::Vector2d::Zero();
+}
+}  // namespace
+
+TEST(ContainerBox, ARequestTheFamilysDrawMeetsGivesExactlyTheFamilysBox) {
+  Rng a(11), b(11);
+  const ObjectModel family_box = family("box").build("b", a), sized = containerBox("b", 0.02, 0.02, b);
+  ASSERT_EQ(family_box.parts.size(), sized.parts.size());
+  for (std::size_t i = 0; i < sized.parts.size(); ++i) {
+    EXPECT_EQ(family_box.parts[i].outline, sized.parts[i].outline);
+    EXPECT_EQ(family_box.parts[i].appearance.primary, sized.parts[i].appearance.primary);
+  }
+}
+
+TEST(ContainerBox, ALargerRequestGivesAnInsideAtLeastThatLargeWithTheFamilysWallsAndPoint) {
+  Rng rng(3);
+  const ObjectModel box = containerBox("b", 0.19, 0.13, rng, 0.09);
+  const Eigen::Vector2d inside = insideOf(box);
+  EXPECT_GE(inside.x(), 0.19 - 1e-12);
+  EXPECT_GE(inside.y(), 0.13 - 1e-12);
+  EXPECT_LT(inside.x(), 0.19 + 1e-3);
+  EXPECT_NEAR(box.height(), 0.09, 1e-12);
+  EXPECT_EQ(box.family, "box");
+  EXPECT_EQ(box.parts.size(), 5u);
+  ASSERT_EQ(box.points.size(), 1u);
+  EXPECT_TRUE(box.points[0].second_point.has_value());
+}
+
+TEST(ContainerBox, AnInsideBeyondTheLargestBoxOrNegativeIsRefused) {
+  Rng rng(3);
+  EXPECT_THROW(containerBox("b", kMaxContainerInnerLength + 0.01, 0.1, rng), UsageError);
+  EXPECT_THROW(containerBox("b", 0.1, kMaxContainerInnerWidth + 0.01, rng), UsageError);
+  EXPECT_THROW(containerBox("b", 0.1, 0.1, rng, kMaxContainerWallHeight + 0.01), UsageError);
+  EXPECT_THROW(containerBox("b", -0.01, 0.1, rng), UsageError);
+  EXPECT_THROW(containerBox("b", std::nan(""), 0.1, rng), UsageError);
+}

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "fewgrasp/core/error.h"
 #include "family_builders.h"
 
@@ -148,9 +150,8 @@ ObjectModel toyAirplane(const std::string& id, Rng& rng) {
   return finish(m);
 }
 
-ObjectModel box(const std::string& id, Rng& rng) {
-  const double L = rng.uniform(0.10, 0.15), W = rng.uniform(0.07, 0.10), t = rng.uniform(0.006, 0.01);
-  const double H = rng.uniform(0.035, 0.055);
+// A box of outer length L, width W, wall thickness t and wall height H; its look from `rng`.
+ObjectModel boxOfSize(const std::string& id, double L, double W, double t, double H, Rng& rng) {
   ObjectModel m{id, "box", {}, {}};
   Appearance a = look(rng, 0.4);
   Appearance inner = solid(a.primary * 0.8, rng);
@@ -167,6 +168,12 @@ ObjectModel box(const std::string& id, Rng& rng) {
                            V2(0, 0)));
   m.points.back().symmetry_order = 2;  // the near wall is the same wall turned half round
   return finish(m);
+}
+
+ObjectModel box(const std::string& id, Rng& rng) {
+  const double L = rng.uniform(0.10, 0.15), W = rng.uniform(0.07, 0.10), t = rng.uniform(0.006, 0.01);
+  const double H = rng.uniform(0.035, 0.055);
+  return boxOfSize(id, L, W, t, H, rng);
 }
 
 ObjectModel peg(const std::string& id, Rng& rng) {
@@ -281,6 +288,25 @@ const std::vector<Family>& families() {
     return f;
   }();
   return all;
+}
+
+ObjectModel containerBox(const std::string& id, double min_inner_length_m, double min_inner_width_m, Rng& rng,
+                         double min_wall_height_m) {
+  if (!(min_inner_length_m >= 0) || !(min_inner_width_m >= 0) || !(min_wall_height_m >= 0) ||
+      min_inner_length_m > kMaxContainerInnerLength || min_inner_width_m > kMaxContainerInnerWidth ||
+      min_wall_height_m > kMaxContainerWallHeight)
+    throw UsageError(fmt::format("containerBox: inside {} x {} m, walls {} m asked; expected 0 to {} x 0 to {} m, walls 0 "
+                                 "to {} m",
+                                 min_inner_length_m, min_inner_width_m, min_wall_height_m, kMaxContainerInnerLength,
+                                 kMaxContainerInnerWidth, kMaxContainerWallHeight));
+  // The same draws as the box family, so a small enough request gives that family's box.
+  double L = rng.uniform(0.10, 0.15), W = rng.uniform(0.07, 0.10);
+  const double t = rng.uniform(0.006, 0.01);
+  double H = rng.uniform(0.035, 0.055);
+  L = std::max(L, min_inner_length_m + 2 * t);
+  W = std::max(W, min_inner_width_m + 2 * t);
+  H = std::max(H, min_wall_height_m);
+  return boxOfSize(id, L, W, t, H, rng);
 }
 
 const Family& family(const std::string& name) {

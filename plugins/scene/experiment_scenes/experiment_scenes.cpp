@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -46,40 +47,82 @@ double halfExtent(const world::Part& p, bool along_x) {
   return (hi - lo) / 2;
 }
 
-// Whether `object` can lie inside `box` (its floor part is the inside) with `margin` to spare
-// on each axis: its short side across the box, its long side along it.
-bool fitsInside(const world::ObjectModel& object, const world::ObjectModel& box, double margin) {
-  const int floor = box.partIndex("floor");
-  if (floor < 0) return false;
-  const world::Part& f = box.parts[std::size_t(floor)];
-  const Eigen::Vector2d o = object.extentSize(), b(2 * halfExtent(f, true), 2 * halfExtent(f, false));
-  return o.minCoeff() + margin <= b.minCoeff() && o.maxCoeff() + margin <= b.maxCoeff();
+// The inside a box needs to hold every footprint (length >= width each) side by side with
+// `gap` between them and the walls: the footprints, longest first, dealt in turn to 1, 2, ...
+// rows along the box's length; the smallest inside within the largest box, or nullopt.
+std::optional<Eigen::Vector2d> insideFor(std::vector<Eigen::Vector2d> footprints, double gap) {
+  std::sort(footprints.begin(), footprints.end(),
+            [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() > b.x(); });
+  std::optional<Eigen::Vector2d> best;
+  for (std::size_t rows = 1; rows <= footprints.size(); ++rows) {
+    std::vector<double> length(rows, gap), width(rows, 0);
+    for (std::size_t k = 0; k < footprints.size(); ++k) {
+      length[k % rows] += footprints[k].x() + gap;
+      width[k % rows] = std::max(width[k % rows], footprints[k].y());
+    }
+    Eigen::Vector2d inside(*std::max_element(length.begin(), length.end()), gap);
+    for (double w : width) inside.y() += w + gap;
+    if (inside.y() > inside.x()) std::swap(inside.x(), inside.y());  // the long walls along the length
+    if (inside.x() > world::kMaxContainerInnerLength || inside.y() > world::kMaxContainerInnerWidth) continue;
+    if (!best || inside.prod() < best->prod()) best = inside;
+  }
+  return best;
 }
 
-// A box and targets of `families` (ids from `id_of`) that each fit inside it on their own: the
-// families' size ranges overlap the box's, so an unlucky draw (a 7 cm fruit in a box 6 cm wide
-// inside) could not be put away at all. Each target is drawn again up to a limit, then the box
-// too; throws if no draw fits.
+// The box for a set of targets: an inside that holds one layer of them (targets dealt in
+// turn to 1, 2 or 3 layers until the largest layer fits the largest inside), and walls high
+// enough for the layers, so that every target of the scene can be inside the box at once.
+std::optional<std::pair<Eigen::Vector2d, double>> boxFor(const std::vector<ModelPtr>& targets, int copies, double gap) {
+  std::vector<Eigen::Vector2d> footprints;
+  double tallest = 0;
+  for (const ModelPtr& t : targets) {
+    const Eigen::Vector2d e = t->extentSize();
+    for (int c = 0; c < copies; ++c) footprints.emplace_back(e.maxCoeff(), e.minCoeff());
+    tallest = std::max(tallest, t->height());
+  }
+  std::sort(footprints.begin(), footprints.end(),
+            [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.prod() > b.prod(); });
+  for (std::size_t layers = 1; layers <= 3 && layers <= footprints.size(); ++layers) {
+    std::vector<Eigen::Vector2d> first;  // the largest layer: every layers-th footprint from the largest
+    for (std::size_t k = 0; k < footprints.size(); k += layers) first.push_back(footprints[k]);
+    const double walls = layers == 1 ? 0.0 : double(layers) * tallest + gap;
+    if (walls > world::kMaxContainerWallHeight) break;
+    if (const auto inside = insideFor(first, gap)) return std::make_pair(*inside, walls);
+  }
+  return std::nullopt;
+}
+
+// Targets of `families` (ids from `id_of`), each `copies` times, and a box that holds all of
+// them at once (containers large enough for every target of the scene: one dropped onto an
+// earlier one above the rim is not in the box). Targets are drawn again, up to a limit, until
+// they fit one box together. When no draw does: with `largest_if_none` the last draw and the
+// largest box (inside kMaxContainerInner*, walls for two layers), else InputError.
 std::pair<ModelPtr, std::vector<ModelPtr>> buildBoxAndTargets(const std::vector<std::string>& families,
                                                                const std::function<std::string(std::size_t)>& id_of,
-                                                               Rng& rng) {
-  constexpr int kBoxTries = 100, kTargetTries = 20;
-  constexpr double kMargin = 0.01;
-  for (int b = 0; b < kBoxTries; ++b) {
-    ModelPtr box = build("box", "box_o2", rng);
-    std::vector<ModelPtr> targets;
-    for (std::size_t k = 0; k < families.size(); ++k) {
-      for (int t = 0; t < kTargetTries && targets.size() == k; ++t) {
-        ModelPtr m = build(families[k], id_of(k), rng);
-        if (fitsInside(*m, *box, kMargin)) targets.push_back(m);
-      }
-      if (targets.size() == k) break;
-    }
-    if (targets.size() == families.size()) return {box, targets};
+                                                               int copies, bool largest_if_none, Rng& rng) {
+  constexpr int kTries = 100;
+  constexpr double kGap = 0.01;  // between footprints and walls
+  std::vector<ModelPtr> targets;
+  for (int t = 0; t < kTries; ++t) {
+    targets.clear();
+    for (std::size_t k = 0; k < families.size(); ++k) targets.push_back(build(families[k], id_of(k), rng));
+    if (const auto box = boxFor(targets, copies, kGap))
+      return {std::make_shared<const world::ObjectModel>(
+                  world::containerBox("box_o2", box->first.x(), box->first.y(), rng, box->second)),
+              targets};
   }
-  throw InputError(fmt::format("experiment_scenes: no box and {} drawn in {} x {} tries fit together ({} m to spare "
-                               "on each side); take the family that does not fit out of `families` for pick_place",
-                               fmt::join(families, ", "), kBoxTries, kTargetTries, kMargin / 2));
+  if (largest_if_none) {
+    double tallest = 0;
+    for (const ModelPtr& t : targets) tallest = std::max(tallest, t->height());
+    const double walls = std::min(world::kMaxContainerWallHeight, 2 * tallest + kGap);
+    return {std::make_shared<const world::ObjectModel>(world::containerBox(
+                "box_o2", world::kMaxContainerInnerLength, world::kMaxContainerInnerWidth, rng, walls)),
+            targets};
+  }
+  throw InputError(fmt::format("experiment_scenes: no draw of {} ({} of each) in {} tries fits one box of at most {} x {} m "
+                               "inside, {} m deep; ask for fewer copies or take a family out of `families` for pick_place",
+                               fmt::join(families, ", "), copies, kTries, world::kMaxContainerInnerLength,
+                               world::kMaxContainerInnerWidth, world::kMaxContainerWallHeight));
 }
 
 // What one episode is made of.
@@ -137,7 +180,10 @@ plugin::ParamSchema ExperimentScenes::schema() {
   s.flag("noise", false, "shadows, depth noise and holes, lighting changes (the paper's noise scenes)");
   s.flag("ordered", false,
          "pick_place: every episode holds one target of each of `families` and its box, to be picked in that "
-         "order (pick and place 2), with demonstrations per target; false: one family per episode");
+         "order (pick and place 2), with demonstrations per target; false: one family per episode. The box "
+         "holds every target at once where one box within the table can (copies side by side, or two layers in "
+         "deeper walls); five targets of the default families need more, so an ordered scene gets the largest "
+         "box (0.20 x 0.14 m inside), and what finds no room in it lies on the rim");
   return s;
 }
 
@@ -197,7 +243,7 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
       if (ordered_) {
         // One target per family, all in one scene with one box; the tasks name them in order.
         const auto [box, targets] = buildBoxAndTargets(
-            families_, [&](std::size_t k) { return fmt::format("{}_{}", k + 1, families_[k]); }, objects);
+            families_, [&](std::size_t k) { return fmt::format("{}_{}", k + 1, families_[k]); }, 1, true, objects);
         std::vector<std::string> exclude = {"box", "hole_block"};
         for (std::size_t k = 0; k < families_.size(); ++k) {
           const ModelPtr& t = targets[k];
@@ -212,7 +258,7 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
         s.label = "ordered";
         break;
       }
-      const auto [box, fitting] = buildBoxAndTargets({kind}, [&](std::size_t) { return kind + "_target"; }, objects);
+      const auto [box, fitting] = buildBoxAndTargets({kind}, [&](std::size_t) { return kind + "_target"; }, copies_, false, objects);
       const ModelPtr target = fitting.front();
       s.targets = {target, box};
       for (int k = 1; k < copies_; ++k) s.targets.push_back(target);  // identical instances
@@ -272,8 +318,17 @@ std::unique_ptr<Environment> ExperimentScenes::open(std::size_t index, std::uint
   }
   auto arrangeOnce = [&](Rng& r) {
     world::ArrangementRequest req;
-    req.targets = s.targets;
-    req.target_points = s.points;
+    // The largest target (a box that holds all the others) first: placed last it rarely finds
+    // room among the others on the table.
+    std::vector<std::size_t> order(s.targets.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return s.targets[a]->extentRadius() > s.targets[b]->extentRadius();
+    });
+    for (std::size_t k : order) {
+      req.targets.push_back(s.targets[k]);
+      req.target_points.push_back(s.points[k]);
+    }
     req.distractor_pool = s.pool;
     req.clutter = clutter_;
     req.distractors = std::min<int>(distractors_, int(s.pool.size()));

@@ -39,4 +39,20 @@ std::vector<std::string> familyNames();
 /// Names of the families of one group, in order.
 std::vector<std::string> familyNames(FamilyGroup group);
 
+/// Largest box containerBox makes: the scene's other objects must still fit on the table the
+/// camera sees (about 0.4 m square), and the locator's search
+/// (execution::locateContainerInterior looks 0.20 m across the grasped wall) spans it.
+inline constexpr double kMaxContainerInnerLength = 0.20;
+inline constexpr double kMaxContainerInnerWidth = 0.14;
+inline constexpr double kMaxContainerWallHeight = 0.12;
+
+/// A box of the `box` family whose inside is at least `min_inner_length_m` along its long
+/// walls and `min_inner_width_m` between them, with walls at least `min_wall_height_m` high
+/// (a bin that takes a second layer of objects): drawn as the family draws (a request the
+/// draw already meets gives exactly the family's box for the same Rng state), then
+/// lengthened, widened and deepened where needed. For scenes that put several targets into
+/// one box. Throws UsageError for a negative request or one beyond the kMaxContainer* sizes.
+ObjectModel containerBox(const std::string& id, double min_inner_length_m, double min_inner_width_m, Rng& rng,
+                         double min_wall_height_m = 0);
+
 }  // namespace fewgrasp::world
