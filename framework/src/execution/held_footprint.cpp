@@ -81,8 +81,12 @@ std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGr
   if (xy.empty()) return std::nullopt;
   HeldFootprint f;
   const Eigen::Vector2d centroid = sum / double(xy.size());
-  for (const auto& p : xy) f.radius_m = std::max(f.radius_m, (p - centroid).norm());
-  f.centre_m = Eigen::Rotation2Dd(-command.yaw_rad) * (centroid - tcp);
+  const Eigen::Rotation2Dd to_gripper(-command.yaw_rad);
+  for (const auto& p : xy) {
+    f.radius_m = std::max(f.radius_m, (p - centroid).norm());
+    f.half_extent_m = f.half_extent_m.cwiseMax((to_gripper * (p - centroid)).cwiseAbs());
+  }
+  f.centre_m = to_gripper * (centroid - tcp);
   f.top_m = top;
   return f;
 }

@@ -13,6 +13,7 @@
 #include "fewgrasp/evaluation/statistics.h"
 #include "fewgrasp/execution/candidate_search.h"
 #include "fewgrasp/execution/clear_the_way.h"
+#include "fewgrasp/execution/container_free_spot.h"
 #include "fewgrasp/execution/container_locator.h"
 #include "fewgrasp/execution/depth_search.h"
 #include "fewgrasp/execution/episode.h"
@@ -238,6 +239,7 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
   const int first_attempt = tally.attempts;  // max_attempts counts this target's executed grasps
   for (const auto& o : w.scene().objects) targets += isTarget(*o.model) ? 1 : 0;
   std::vector<Eigen::Vector2d> failed_px;
+  std::optional<ContainerInterior> known_inside;  // the box's inside as first seen this turn
   std::string stop = "attempt limit reached";
   auto insideContainer = [&](int object) {
     if (place_ != PlaceMode::Container || object < 0) return false;
@@ -270,8 +272,11 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
         --tally.tries;
         break;
       }
-      inside = seen.inside;
-      mark.place_px = per.view.camera.robotToPixel(seen.inside->centre);
+      // The box stays where it is unless it is lifted itself: its inside as first seen (empty)
+      // is kept, since objects put in it later can look like its opposite wall to the locator.
+      if (!known_inside) known_inside = seen.inside;
+      inside = known_inside;
+      mark.place_px = per.view.camera.robotToPixel(inside->centre);
     }
     const PlaceFor placeFor = [&](const DecodedGrasp& g, const InstanceGrasp& cmd) {
       PlaceTarget t{bin_xy_, cmd.yaw_rad};
@@ -284,7 +289,13 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
       }
       // The place point is for the object's middle: shift the gripper by where the object lies
       // relative to it (a bulb held by its base would otherwise hang over the box's wall).
-      if (const auto footprint = heldFootprint(per.view, g.pixel, cmd)) t.xy = tcpForObjectAt(t.xy, t.yaw_rad, *footprint);
+      if (const auto footprint = heldFootprint(per.view, g.pixel, cmd)) {
+        // Beside what is in the box already: the gripper's x is along the box's across
+        // direction at the place yaw, so the footprint's half sides are the box's too.
+        if (inside)
+          if (const auto spot = freeSpotInContainer(per.view, *inside, footprint->half_extent_m)) t.xy = spot->xy;
+        t.xy = tcpForObjectAt(t.xy, t.yaw_rad, *footprint);
+      }
       return t;
     };
 
@@ -357,6 +368,7 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
       if (model->id == container_id || ci == int(placed.index)) {
         // The container itself was lifted (a false pick): it was set down again, nothing is in it.
         placed_ok = false;
+        known_inside.reset();  // it stands elsewhere now
         where = fmt::format("the container {} itself was lifted and set down", container_id);
       } else {
         const Containment c = ci < 0 ? Containment::Outside : containment(w.scene(), std::size_t(ci), placed.index);

@@ -90,8 +90,10 @@ TEST(PickExecutor, AFailedPlanIsReportedWithItsReasonAndLeavesTheSceneUnchanged)
   ASSERT_EQ(planner.requests.size(), 1u + defaultRefinements().size());
   EXPECT_NEAR(planner.requests[0].grasp.position.x(), 0.40, 1e-9);
   ASSERT_TRUE(planner.requests[0].place.has_value());
-  EXPECT_NEAR(planner.requests[0].place->x(), 0.50, 0.01);  // the box's inside, found from depth
-  EXPECT_NEAR(planner.requests[0].place->y(), -0.08, 0.01);
+  // In the box's inside, found from depth (108 x 78 mm; the 80 x 30 mm block's free spot
+  // lies towards one corner, its footprint clear of the walls).
+  EXPECT_NEAR(planner.requests[0].place->x(), 0.50, 0.054 - 0.040);
+  EXPECT_NEAR(planner.requests[0].place->y(), -0.08, 0.039 - 0.015);
   const world::Scene& s = r.env->scene();
   ASSERT_EQ(s.objects.size(), before.objects.size());
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
@@ -187,6 +189,31 @@ TEST(PickExecutor, IdenticalCopiesAreEachCountedAndTheEpisodeEndsWhenAllArePlace
   EXPECT_EQ(metric(r.result, "placed"), 2) << r.result.message;
   EXPECT_TRUE(r.result.success) << r.result.message;
   EXPECT_NE(r.result.message.find("every target placed"), std::string::npos) << r.result.message;
+}
+
+TEST(PickExecutor, CopiesAreSetDownBesideEachOtherOnTheBoxsFloorNotOntoTheFirst) {
+  // Three 30 mm tall copies: dropped onto each other the third would rest 64 mm up, above the
+  // 45 mm rim; set down on free floor found in depth, all three are inside.
+  world::Scene s;
+  const auto copy = block("target", 0.04, 0.025, 0.03);
+  s.add(copy, {0.40, 0.08, 0.0, 0.0});
+  s.add(copy, {0.40, 0.15, 0.0, 0.0});
+  s.add(copy, {0.34, 0.12, 0.0, 0.0});
+  s.add(box("bin"), {0.50, -0.08, 0.0, 0.0});
+  const PickRun r = runPick({decoded(0, 0.40, 0.08, 0.03, kAcrossX, 0.03, 0.95), decoded(0, 0.40, 0.15, 0.03, kAcrossX, 0.03, 0.9),
+                             decoded(0, 0.34, 0.12, 0.03, kAcrossX, 0.03, 0.85), boxGrasp()},
+                            nullptr, params({{"max_attempts", std::int64_t(8)}}), "copies_beside", std::move(s));
+  EXPECT_EQ(metric(r.result, "placed"), 3) << r.result.message;
+  const auto& objects = r.env->scene().objects;
+  const int bin = r.env->scene().find("bin");
+  ASSERT_GE(bin, 0);
+  int on_floor = 0;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].model->id != "target") continue;
+    EXPECT_EQ(containment(r.env->scene(), std::size_t(bin), i), Containment::Inside) << "copy at " << objects[i].pose.x << ", " << objects[i].pose.y;
+    on_floor += objects[i].pose.base_z < 0.006 ? 1 : 0;
+  }
+  EXPECT_EQ(on_floor, 3);
 }
 
 TEST(PickExecutor, LiftingAnObjectBackOutOfTheContainerIsARepickNotAPick) {

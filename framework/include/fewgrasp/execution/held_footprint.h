@@ -46,6 +46,9 @@ std::optional<RaisedSurface> raisedSurfaceAt(const RgbdImage& view, const Eigen:
 struct HeldFootprint {
   Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();  ///< footprint centroid
   double radius_m = 0;                                 ///< farthest footprint point from the centroid
+  /// Farthest footprint point from the centroid along the gripper's x and y: the half sides of
+  /// a rectangle about the centroid, turned with the gripper, that holds the footprint.
+  Eigen::Vector2d half_extent_m = Eigen::Vector2d::Zero();
   double top_m = 0;                                    ///< highest footprint point above the table
 };
 
