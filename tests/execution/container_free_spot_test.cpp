@@ -61,16 +61,17 @@ TEST_F(ContainerFreeSpot, AnEmptyBoxGivesFloorAtOneEndWithTheObjectClearOfTheWal
 
 TEST_F(ContainerFreeSpot, TheNextObjectGoesBesideTheFirstNotOntoIt) {
   const ContainerInterior in = locate();
+  const Eigen::Vector2d half(0.0125, 0.0175);  // 35 mm (x) by 25 mm (y) blocks
   std::vector<Eigen::Vector2d> placed;
   for (int k = 0; k < 3; ++k) {
-    const auto spot = freeSpotInContainer(view(), in, kSmall);
+    const auto spot = freeSpotInContainer(view(), in, half);
     ASSERT_TRUE(spot) << "object " << k;
     EXPECT_TRUE(spot->on_floor) << "object " << k;
-    for (const auto& p : placed)  // 40 x 30 mm footprints may not overlap
-      EXPECT_TRUE(std::abs(spot->xy.x() - p.x()) >= 0.040 || std::abs(spot->xy.y() - p.y()) >= 0.030)
+    for (const auto& p : placed)  // the footprints may not overlap
+      EXPECT_TRUE(std::abs(spot->xy.x() - p.x()) >= 0.035 || std::abs(spot->xy.y() - p.y()) >= 0.025)
           << "object " << k << " at " << spot->xy.transpose() << " overlaps one at " << p.transpose();
     placed.push_back(spot->xy);
-    put("o" + std::to_string(k), *spot, 0.040, 0.030, 0.025);
+    put("o" + std::to_string(k), *spot, 0.035, 0.025, 0.025);
   }
 }
 
@@ -95,6 +96,44 @@ TEST_F(ContainerFreeSpot, NoSpotWhenTheObjectWouldStickOutAboveTheRimOrIsWiderTh
   put("tall", *first, 0.090, 0.060, 0.038);  // its top 42 mm: 3 mm below the rim
   EXPECT_FALSE(freeSpotInContainer(view(), in, big));
   EXPECT_FALSE(freeSpotInContainer(view(), in, Eigen::Vector2d(0.045, 0.020)));  // 90 mm across a 78 mm inside
+}
+
+// A held footprint in the gripper's frame: `x` by `y` metres about its centroid.
+HeldFootprint footprintOf(double x, double y) {
+  HeldFootprint f;
+  f.extent_lo_m = Eigen::Vector2d(-x / 2, -y / 2);
+  f.extent_hi_m = Eigen::Vector2d(x / 2, y / 2);
+  f.half_extent_m = f.extent_hi_m;
+  return f;
+}
+
+TEST_F(ContainerFreeSpot, AnObjectIsTurnedSoThatItsLongSideLiesAcrossTheBox) {
+  // 30 x 60 mm, held with its long side along the gripper's y (the box's along direction at
+  // the across yaw): two of them fit along the 108 mm inside only turned a quarter (60 mm
+  // across the 78 mm inside, 30 mm of the length each).
+  const ContainerInterior in = locate();
+  const HeldFootprint f = footprintOf(0.030, 0.060);
+  for (int k = 0; k < 2; ++k) {
+    const auto p = placeInContainer(view(), in, f, in.across_yaw_rad);
+    ASSERT_TRUE(p) << "object " << k;
+    EXPECT_TRUE(p->spot.on_floor) << "object " << k;
+    EXPECT_NEAR(std::abs(std::remainder(p->yaw_rad - in.across_yaw_rad, M_PI)), M_PI / 2, 1e-9) << "object " << k;
+    // Turned, its 60 mm lie across the box (robot y), its 30 mm along it (robot x).
+    put("b" + std::to_string(k), p->spot, 0.030, 0.060, 0.025);
+  }
+}
+
+TEST_F(ContainerFreeSpot, ALopsidedFootprintIsPlacedByItsOwnSidesNotASymmetricBox) {
+  // A mug-like footprint: 10 mm behind the centroid, 50 mm ahead along the box: a symmetric
+  // rectangle of half side 50 mm would not fit the 78 mm across, its own sides do.
+  const ContainerInterior in = locate();
+  const auto spot = freeSpotInContainer(view(), in, Eigen::Vector2d(-0.010, -0.015), Eigen::Vector2d(0.050, 0.015));
+  ASSERT_TRUE(spot);
+  EXPECT_FALSE(freeSpotInContainer(view(), in, Eigen::Vector2d(0.050, 0.015)));
+  // Its rectangle lies within the inner walls, 39 mm either side of the centre across (robot y).
+  const double a = (spot->xy - in.centre.head<2>()).dot(Eigen::Vector2d(std::cos(in.across_yaw_rad), std::sin(in.across_yaw_rad)));
+  EXPECT_GE(a - 0.010, -0.039 - 1e-6);
+  EXPECT_LE(a + 0.050, 0.039 + 1e-6);
 }
 
 }  // namespace

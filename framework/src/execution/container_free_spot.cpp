@@ -11,6 +11,13 @@ namespace fewgrasp::execution {
 
 std::optional<ContainerSpot> freeSpotInContainer(const RgbdImage& view, const ContainerInterior& inside,
                                                  const Eigen::Vector2d& half_extent_m, const FreeSpotOptions& o) {
+  return freeSpotInContainer(view, inside, -half_extent_m.cwiseAbs(), half_extent_m.cwiseAbs(), o);
+}
+
+std::optional<ContainerSpot> freeSpotInContainer(const RgbdImage& view, const ContainerInterior& inside,
+                                                 const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
+                                                 const FreeSpotOptions& o) {
+  if (!(lo_m.x() <= 0 && lo_m.y() <= 0 && hi_m.x() >= 0 && hi_m.y() >= 0)) return std::nullopt;
   if (!(inside.inner_length_m > 0) || !(o.cell_m > 0)) return std::nullopt;
   const Eigen::Vector2d across(std::cos(inside.across_yaw_rad), std::sin(inside.across_yaw_rad));
   const Eigen::Vector2d along(-across.y(), across.x());
@@ -31,48 +38,116 @@ std::optional<ContainerSpot> freeSpotInContainer(const RgbdImage& view, const Co
       if (const auto h = surfaceHeight(view, px.x(), px.y(), 2.0)) height[std::size_t(j * na + i)] = *h;
     }
 
+  // Cells that are not bare floor (covered, or unknown depth), summed for rectangle queries.
+  std::vector<int> covered(std::size_t((na + 1) * (nb + 1)), 0);  // covered[(j+1)(na+1) + i+1]: cells below and left
+  for (int j = 0; j < nb; ++j)
+    for (int i = 0; i < na; ++i) {
+      const double h = height[std::size_t(j * na + i)];
+      const int c = std::isfinite(h) && h <= floor_z + o.floor_tolerance_m ? 0 : 1;
+      covered[std::size_t((j + 1) * (na + 1) + i + 1)] = c + covered[std::size_t(j * (na + 1) + i + 1)] +
+                                                         covered[std::size_t((j + 1) * (na + 1) + i)] -
+                                                         covered[std::size_t(j * (na + 1) + i)];
+    }
+  auto coveredIn = [&](int i0, int i1, int j0, int j1) {  // inclusive cell ranges, clamped
+    i0 = std::max(i0, 0); j0 = std::max(j0, 0); i1 = std::min(i1, na - 1); j1 = std::min(j1, nb - 1);
+    if (i0 > i1 || j0 > j1) return 0;
+    return covered[std::size_t((j1 + 1) * (na + 1) + i1 + 1)] - covered[std::size_t(j0 * (na + 1) + i1 + 1)] -
+           covered[std::size_t((j1 + 1) * (na + 1) + i0)] + covered[std::size_t(j0 * (na + 1) + i0)];
+  };
+
   // Candidate centroids: the object's rectangle (plus the wall margin) within the inner walls.
-  const double ra = half_extent_m.x() + o.wall_margin_m, rb = half_extent_m.y() + o.wall_margin_m;
-  if (ra > half_a + 1e-9 || (nb > 1 && rb > half_b + 1e-9)) return std::nullopt;
-  const double ca = half_extent_m.x() + o.object_margin_m, cb = half_extent_m.y() + o.object_margin_m;
+  const Eigen::Vector2d wall_lo = lo_m.array() - o.wall_margin_m, wall_hi = hi_m.array() + o.wall_margin_m;
+  if (wall_hi.x() - wall_lo.x() > 2 * half_a + 1e-9 || (nb > 1 && wall_hi.y() - wall_lo.y() > 2 * half_b + 1e-9))
+    return std::nullopt;
+  const double step_a = na > 1 ? 2 * half_a / (na - 1) : 1.0, step_b = nb > 1 ? 2 * half_b / (nb - 1) : 1.0;
+  // The rectangle with the object margin, in cells about the candidate (rounded outwards).
+  const int a_lo = int(std::ceil((-lo_m.x() + o.object_margin_m) / step_a));
+  const int a_hi = int(std::ceil((hi_m.x() + o.object_margin_m) / step_a));
+  const int b_lo = nb > 1 ? int(std::ceil((-lo_m.y() + o.object_margin_m) / step_b)) : 0;
+  const int b_hi = nb > 1 ? int(std::ceil((hi_m.y() + o.object_margin_m) / step_b)) : 0;
+  auto withinWalls = [&](double v, double half, double lo, double hi) { return v + lo >= -half - 1e-9 && v + hi <= half + 1e-9; };
+  const Eigen::Vector2d nadir = view.camera.robotFromCamera().translation().head<2>();
   std::optional<ContainerSpot> floor_spot, top_spot;
-  double floor_key_b = 0, floor_key_a = 0, lowest = std::numeric_limits<double>::infinity();
+  double floor_key = 0, lowest = std::numeric_limits<double>::infinity();
   for (int j = 0; j < nb; ++j) {
     const double b = coord(j, nb, half_b);
-    if (nb > 1 && std::abs(b) > half_b - rb + 1e-9) continue;
+    if (nb > 1 && !withinWalls(b, half_b, wall_lo.y(), wall_hi.y())) continue;
     for (int i = 0; i < na; ++i) {
       const double a = coord(i, na, half_a);
-      if (std::abs(a) > half_a - ra + 1e-9) continue;
-      // The highest surface under the rectangle (with the object margin): what the object rests on.
-      double rest = -std::numeric_limits<double>::infinity();
-      for (int jj = 0; jj < nb; ++jj) {
-        if (std::abs(coord(jj, nb, half_b) - b) > cb) continue;
-        for (int ii = 0; ii < na; ++ii)
-          if (std::abs(coord(ii, na, half_a) - a) <= ca) rest = std::max(rest, height[std::size_t(jj * na + ii)]);
-      }
-      if (!std::isfinite(rest)) continue;  // unknown depth under it
+      if (!withinWalls(a, half_a, wall_lo.x(), wall_hi.x())) continue;
       ContainerSpot spot;
       spot.xy = inside.centre.head<2>() + a * across + b * along;
-      spot.rest_height_m = std::max(rest, floor_z);
-      if (rest <= floor_z + o.floor_tolerance_m) {
-        // Nearest an end wall (|b| largest), then nearest the grasped wall (a smallest: across
-        // points from the grasped wall to the opposite one).
-        const double key_b = -std::abs(b), key_a = a;
-        if (!floor_spot || key_b < floor_key_b - 1e-9 || (std::abs(key_b - floor_key_b) <= 1e-9 && key_a < floor_key_a)) {
+      if (coveredIn(i - a_lo, i + a_hi, j - b_lo, j + b_hi) == 0) {
+        // Farthest from the point under the camera: the floor just behind an object (seen from
+        // the camera) is hidden by it and reads as covered, so filling from the far corner
+        // towards the camera keeps those hidden strips where the floor is already full.
+        spot.rest_height_m = floor_z;
+        const double key = -(spot.xy - nadir).squaredNorm();
+        if (!floor_spot || key < floor_key - 1e-12) {
           floor_spot = spot;
-          floor_key_b = key_b;
-          floor_key_a = key_a;
+          floor_key = key;
         }
-      } else if (rest < lowest) {
-        lowest = rest;
-        spot.on_floor = false;
-        top_spot = spot;
+        continue;
       }
+      if (floor_spot || (i % 2) || (j % 2)) continue;  // on top of earlier objects: only while no floor is found
+      // The highest surface under the rectangle: what the object would rest on.
+      double rest = -std::numeric_limits<double>::infinity();
+      for (int jj = std::max(0, j - b_lo); jj <= std::min(nb - 1, j + b_hi); ++jj)
+        for (int ii = std::max(0, i - a_lo); ii <= std::min(na - 1, i + a_hi); ++ii)
+          rest = std::max(rest, height[std::size_t(jj * na + ii)]);
+      if (!std::isfinite(rest) || rest >= lowest) continue;  // unknown depth under it, or not lower
+      lowest = rest;
+      spot.rest_height_m = rest;
+      spot.on_floor = false;
+      top_spot = spot;
     }
   }
   if (floor_spot) return floor_spot;
   if (top_spot && top_spot->rest_height_m < rim_z - o.rim_margin_m) return top_spot;
   return std::nullopt;
+}
+
+std::optional<ContainerPlacement> placeInContainer(const RgbdImage& view, const ContainerInterior& inside,
+                                                   const HeldFootprint& f, double preferred_yaw_rad,
+                                                   const FreeSpotOptions& options) {
+  // A gripper-frame point q lies at (across, along) = R(turn) q in the box's frame, for the
+  // gripper turned by `turn` from the across direction.
+  // The footprint's rectangle in the box's frame for the gripper turned by `turn` from the
+  // across direction: a gripper-frame point q lies at (across, along) = R(turn) q.
+  struct Orientation {
+    double turn;
+    Eigen::Vector2d lo, hi;
+  };
+  std::vector<Orientation> orientations;
+  for (const double turn : {0.0, M_PI, M_PI / 2, -M_PI / 2}) {
+    const Eigen::Matrix2d r = Eigen::Rotation2Dd(turn).toRotationMatrix();
+    Orientation o{turn, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // the centroid is inside
+    for (const double x : {f.extent_lo_m.x(), f.extent_hi_m.x()})
+      for (const double y : {f.extent_lo_m.y(), f.extent_hi_m.y()}) {
+        const Eigen::Vector2d c = r * Eigen::Vector2d(x, y);
+        o.lo = o.lo.cwiseMin(c);
+        o.hi = o.hi.cwiseMax(c);
+      }
+    orientations.push_back(o);
+  }
+  // Objects side by side along the box like books on a shelf: the orientation that takes the
+  // least of the box's length first (its long side across the box, where it fits), then the
+  // one nearer the preferred yaw (less turning of the wrist).
+  auto off = [&](double turn) { return std::abs(std::remainder(inside.across_yaw_rad + turn - preferred_yaw_rad, 2 * M_PI)); };
+  std::stable_sort(orientations.begin(), orientations.end(), [&](const Orientation& a, const Orientation& b) {
+    const double la = a.hi.y() - a.lo.y(), lb = b.hi.y() - b.lo.y();
+    if (std::abs(la - lb) > 1e-6) return la < lb;
+    return off(a.turn) < off(b.turn);
+  });
+  std::optional<ContainerPlacement> on_top;
+  for (const Orientation& o : orientations) {
+    const auto spot = freeSpotInContainer(view, inside, o.lo, o.hi, options);
+    if (!spot) continue;
+    const ContainerPlacement p{*spot, std::remainder(inside.across_yaw_rad + o.turn, 2 * M_PI)};
+    if (spot->on_floor) return p;
+    if (!on_top) on_top = p;
+  }
+  return on_top;
 }
 
 }  // namespace fewgrasp::execution

@@ -84,7 +84,10 @@ std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGr
   const Eigen::Rotation2Dd to_gripper(-command.yaw_rad);
   for (const auto& p : xy) {
     f.radius_m = std::max(f.radius_m, (p - centroid).norm());
-    f.half_extent_m = f.half_extent_m.cwiseMax((to_gripper * (p - centroid)).cwiseAbs());
+    const Eigen::Vector2d q = to_gripper * (p - centroid);
+    f.half_extent_m = f.half_extent_m.cwiseMax(q.cwiseAbs());
+    f.extent_lo_m = f.extent_lo_m.cwiseMin(q);
+    f.extent_hi_m = f.extent_hi_m.cwiseMax(q);
   }
   f.centre_m = to_gripper * (centroid - tcp);
   f.top_m = top;

@@ -290,10 +290,12 @@ void PickExecutor::pickTurn(ExecutionContext& ctx, world::SyntheticEnvironment& 
       // The place point is for the object's middle: shift the gripper by where the object lies
       // relative to it (a bulb held by its base would otherwise hang over the box's wall).
       if (const auto footprint = heldFootprint(per.view, g.pixel, cmd)) {
-        // Beside what is in the box already: the gripper's x is along the box's across
-        // direction at the place yaw, so the footprint's half sides are the box's too.
+        // Beside what is in the box already, turned a quarter where it fits only so.
         if (inside)
-          if (const auto spot = freeSpotInContainer(per.view, *inside, footprint->half_extent_m)) t.xy = spot->xy;
+          if (const auto spot = placeInContainer(per.view, *inside, *footprint, cmd.yaw_rad)) {
+            t.xy = spot->spot.xy;
+            t.yaw_rad = spot->yaw_rad;
+          }
         t.xy = tcpForObjectAt(t.xy, t.yaw_rad, *footprint);
       }
       return t;

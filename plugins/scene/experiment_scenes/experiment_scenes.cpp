@@ -101,7 +101,7 @@ std::pair<ModelPtr, std::vector<ModelPtr>> buildBoxAndTargets(const std::vector<
                                                                const std::function<std::string(std::size_t)>& id_of,
                                                                int copies, bool largest_if_none, Rng& rng) {
   constexpr int kTries = 100;
-  constexpr double kGap = 0.01;  // between footprints and walls
+  constexpr double kGap = 0.015;  // between footprints and walls: room for the placing's margins and what depth cannot see
   std::vector<ModelPtr> targets;
   for (int t = 0; t < kTries; ++t) {
     targets.clear();

@@ -22,7 +22,7 @@ Eigen::Vector2d extents(const std::vector<world::Part>& parts) {
 }
 
 // Checks every target of every episode against the box's floor (its inside): each fits on its
-// own, and all of them (copies counted) fit side by side, 1 cm apart, by area, in as many
+// own, and all of them (copies counted) fit side by side, 15 mm apart, by area, in as many
 // layers as the walls are high for the tallest target.
 void expectTargetsFitTheBox(bool ordered, int copies) {
   YamlConfig cfg = YamlConfig::parse(std::string("{scenario: pick_place, episodes: 20, support: 1, ordered: ") +
@@ -49,7 +49,7 @@ void expectTargetsFitTheBox(bool ordered, int copies) {
       const Eigen::Vector2d size = extents(o.model->parts);
       EXPECT_LE(size.minCoeff() + 0.01, inside.minCoeff() + 1e-12) << o.model->id << " in episode " << e;
       EXPECT_LE(size.maxCoeff() + 0.01, inside.maxCoeff() + 1e-12) << o.model->id << " in episode " << e;
-      footprint_area += (size.x() + 0.01) * (size.y() + 0.01);
+      footprint_area += (size.x() + 0.015) * (size.y() + 0.015);
       tallest = std::max(tallest, o.model->height());
       ++targets;
       ++checked;
