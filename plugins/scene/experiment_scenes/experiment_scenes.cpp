@@ -182,7 +182,7 @@ plugin::ParamSchema ExperimentScenes::schema() {
          "pick_place: every episode holds one target of each of `families` and its box, to be picked in that "
          "order (pick and place 2), with demonstrations per target; false: one family per episode. The box "
          "holds every target at once where one box within the table can (copies side by side, or two layers in "
-         "deeper walls); five targets of the default families need more, so an ordered scene gets the largest "
+         "deeper walls, at most 0.16 m); five targets of the default families need more, so an ordered scene gets the largest "
          "box (0.20 x 0.14 m inside), and what finds no room in it lies on the rim");
   return s;
 }

@@ -44,7 +44,7 @@ std::vector<std::string> familyNames(FamilyGroup group);
 /// (execution::locateContainerInterior looks 0.20 m across the grasped wall) spans it.
 inline constexpr double kMaxContainerInnerLength = 0.20;
 inline constexpr double kMaxContainerInnerWidth = 0.14;
-inline constexpr double kMaxContainerWallHeight = 0.12;
+inline constexpr double kMaxContainerWallHeight = 0.16;
 
 /// A box of the `box` family whose inside is at least `min_inner_length_m` along its long
 /// walls and `min_inner_width_m` between them, with walls at least `min_wall_height_m` high

@@ -25,7 +25,7 @@ Eigen::Vector2d extents(const std::vector<world::Part>& parts) {
 // own, and all of them (copies counted) fit side by side, 15 mm apart, by area, in as many
 // layers as the walls are high for the tallest target.
 void expectTargetsFitTheBox(bool ordered, int copies) {
-  YamlConfig cfg = YamlConfig::parse(std::string("{scenario: pick_place, episodes: 20, support: 1, ordered: ") +
+  YamlConfig cfg = YamlConfig::parse(std::string("{scenario: pick_place, episodes: 60, support: 1, ordered: ") +
                                          (ordered ? "true" : "false") + ", copies: " + std::to_string(copies) + "}",
                                      "test.yaml");
   ExperimentScenes scenes(cfg.readParams(ExperimentScenes::schema(), cfg.root(), "params"));
