@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fewgrasp/execution/grasp_outcome.h"
 #include "fewgrasp/world/renderer.h"
 #include "test_objects.h"
 
@@ -103,6 +104,36 @@ TEST(GraspCommand, WidensOnlyWhenAskedTo) {
   const auto widened = graspCommand(d, view, GripperModel{}, o);
   ASSERT_TRUE(widened);
   EXPECT_GE(widened->width_m, 0.040 + 2 * o.finger_margin_m);
+}
+
+TEST(GraspCommand, APartLyingOnAWideBlockIsPinchedAboveTheBlockNotBesideIt) {
+  // A 20 mm wide, 12 mm high bar across the top of a 100 mm square block 40 mm high: the bar's
+  // top is 52 mm up, so the tips would go to 26 mm, inside the block, which no opening within
+  // the stroke clears. Raised, they close on the bar above the block, and it holds.
+  world::Scene s;
+  s.add(block("base", 0.10, 0.10, 0.04), kMiddle);
+  s.add(block("bar", 0.09, 0.02, 0.012), {kMiddle.x, kMiddle.y, 0.0, 0.04});
+  const RgbdImage view = viewOf(s);
+  DecodedGrasp d;
+  d.robot = acrossY(kMiddle, 0.02, 0.0);
+  const Eigen::Vector2d px = view.camera.robotToPixel(Eigen::Vector3d(kMiddle.x, kMiddle.y, 0.052));
+  d.pixel.x = px.x();
+  d.pixel.y = px.y();
+  CommandOptions o;
+  o.raise_to_clear = false;
+  const auto deep = graspCommand(d, view, GripperModel{}, o);
+  ASSERT_TRUE(deep);
+  EXPECT_NEAR(deep->position.z(), 0.026, 0.002);
+  EXPECT_FALSE(clearOpening(view, *deep, GripperModel{}, o.finger_clearance_m, o.finger_margin_m));
+  o.raise_to_clear = true;
+  const auto raised = graspCommand(d, view, GripperModel{}, o);
+  ASSERT_TRUE(raised);
+  EXPECT_GT(raised->position.z(), 0.040 + o.finger_clearance_m - 1e-9);
+  EXPECT_LE(raised->position.z(), 0.052 - o.min_grip_depth_m + 0.002);
+  EXPECT_TRUE(clearOpening(view, *raised, GripperModel{}, o.finger_clearance_m, o.finger_margin_m));
+  const GraspOutcome held = evaluateGrasp(s, GripperModel{}, *raised);
+  EXPECT_TRUE(held.held()) << held.reason;
+  EXPECT_EQ(s.objects[std::size_t(held.object)].model->id, "bar");
 }
 
 }  // namespace

@@ -81,9 +81,25 @@ std::optional<InstanceGrasp> graspCommand(const DecodedGrasp& g, const RgbdImage
   cmd.position.z() = graspTipHeight(*surface, o.finger_depth_m, o.min_tip_m);
   cmd.width_m = std::clamp(g.robot.width_m + o.opening_margin_m, 0.005, gripper.stroke_m);
   cmd.score = g.pixel.score;
-  if (o.widen_to_clear)
-    if (const auto clear = clearOpening(view, cmd, gripper, o.finger_clearance_m, o.finger_margin_m))
-      cmd.width_m = *clear;
+  if (o.widen_to_clear) {
+    auto clear = clearOpening(view, cmd, gripper, o.finger_clearance_m, o.finger_margin_m);
+    if (!clear && o.raise_to_clear) {
+      // The surface under a finger is higher than the tips on either side of every opening:
+      // the part rests on something. Go only as deep as the depth image shows room for.
+      // Raised tips keep 3 mm above what lies under the fingers, not the clearance's 2 mm
+      // below: the pads must close above the supporting object, not graze it.
+      constexpr double kStepUp = 0.003, kAbove = 0.003;
+      const double highest = *surface - o.min_grip_depth_m;
+      InstanceGrasp raised = cmd;
+      for (raised.position.z() = cmd.position.z() + kStepUp; raised.position.z() <= highest + 1e-9;
+           raised.position.z() += kStepUp)
+        if ((clear = clearOpening(view, raised, gripper, -kAbove, o.finger_margin_m))) {
+          cmd.position.z() = raised.position.z();
+          break;
+        }
+    }
+    if (clear) cmd.width_m = *clear;
+  }
   return cmd;
 }
 

@@ -8,6 +8,9 @@ void addGraspCommandParams(plugin::ParamSchema& s) {
   s.number("opening_margin_m", 0.01, "open this much wider than the decoded width").range(0.0, 0.05);
   s.flag("widen_to_clear", true,
          "open wider (within the stroke) where the depth image shows surface under a finger above the finger tips");
+  s.flag("raise_to_clear", true,
+         "where no opening clears the fingers, raise the finger tips (at most to 8 mm below the surface at the grasp "
+         "point) until one does: a part lying on another object is pinched above it");
 }
 
 void readGraspCommandParams(const plugin::Params& p, GripperModel& gripper, CommandOptions& command) {
@@ -15,6 +18,7 @@ void readGraspCommandParams(const plugin::Params& p, GripperModel& gripper, Comm
   command.finger_depth_m = p.get<double>("finger_depth_m");
   command.opening_margin_m = p.get<double>("opening_margin_m");
   command.widen_to_clear = p.get<bool>("widen_to_clear");
+  command.raise_to_clear = p.get<bool>("raise_to_clear");
 }
 
 }  // namespace fewgrasp::execution

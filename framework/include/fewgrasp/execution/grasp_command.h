@@ -22,6 +22,13 @@ struct CommandOptions {
   /// The footprint checked is the finger's grown by this on every side: a planner that models
   /// the scene from the same depth image in cells (ompl_ur5: 5 mm) sees surface that far off.
   double finger_margin_m = 0.005;
+  /// Where no opening within the stroke clears the fingers at the tip height, raise the tips
+  /// (in 3 mm steps) until one does, keeping them at least `min_grip_depth_m` below the
+  /// surface at the grasp point: a part lying on another object is held above what it lies
+  /// on, as a person would pinch it, instead of the grasp being refused (or, unchecked,
+  /// closing on nothing under an overhang).
+  bool raise_to_clear = true;
+  double min_grip_depth_m = 0.008;
 };
 
 /// The smallest opening, at least `cmd.width_m`, at which neither finger's footprint (its
@@ -39,7 +46,7 @@ std::optional<double> surfaceHeight(const RgbdImage& view, double u, double v, d
 /// The TCP command for a decoded grasp: the decoded robot position and yaw, the finger tips
 /// at graspTipHeight() of the surface seen at the grasp pixel, the opening widened by the
 /// margin and clamped to the stroke, then (with `widen_to_clear`) to clearOpening() where that
-/// exists. nullopt if the depth image has no reading near it.
+/// exists, the tips raised first where that needs it (`raise_to_clear`). nullopt if the depth image has no reading near it.
 std::optional<InstanceGrasp> graspCommand(const DecodedGrasp& grasp, const RgbdImage& view,
                                           const GripperModel& gripper, const CommandOptions& options);
 

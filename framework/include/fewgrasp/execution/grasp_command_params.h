@@ -8,7 +8,7 @@
 
 namespace fewgrasp::execution {
 
-/// Adds grip_force_n, finger_depth_m, opening_margin_m and widen_to_clear to `schema`.
+/// Adds grip_force_n, finger_depth_m, opening_margin_m, widen_to_clear and raise_to_clear to `schema`.
 void addGraspCommandParams(plugin::ParamSchema& schema);
 
 /// Reads the keys addGraspCommandParams declared into `gripper` and `command`.
