@@ -34,6 +34,18 @@ RgbdImage blockView(const world::Pose2& pose, double across_m) {
 
 const world::Pose2 kMiddle{0.45, 0.0, 0.0, 0.0};
 
+// A decoded grasp of `robot`'s position and yaw, at the pixel where the camera sees that
+// position at height `surface_z` (the top of what is grasped).
+DecodedGrasp decodedAt(const RgbdImage& view, const InstanceGrasp& robot, double surface_z) {
+  DecodedGrasp d;
+  d.robot = robot;
+  const Eigen::Vector2d px =
+      view.camera.robotToPixel(Eigen::Vector3d(robot.position.x(), robot.position.y(), surface_z));
+  d.pixel.x = px.x();
+  d.pixel.y = px.y();
+  return d;
+}
+
 TEST(ClearOpening, ANarrowOpeningOverABlockWidensToJustBeyondIt) {
   const world::Pose2 pose{0.48, 0.03, 0.5, 0.0};  // turned: the footprint is not axis-aligned
   const auto opening = clearOpening(blockView(pose, 0.04), acrossY(pose, 0.02, 0.01), GripperModel{}, 0.002, 0.0);
@@ -90,11 +102,7 @@ TEST(ClearOpening, ANeighbourUnderAWidenedFingerPushesItFurther) {
 TEST(GraspCommand, WidensOnlyWhenAskedTo) {
   const world::Pose2 pose = kMiddle;
   const RgbdImage view = blockView(pose, 0.04);
-  DecodedGrasp d;
-  d.robot = acrossY(pose, 0.02, 0.03);
-  const Eigen::Vector2d px = view.camera.robotToPixel(d.robot.position);
-  d.pixel.x = px.x();
-  d.pixel.y = px.y();
+  const DecodedGrasp d = decodedAt(view, acrossY(pose, 0.02, 0.03), 0.03);
   CommandOptions o;
   o.widen_to_clear = false;
   const auto plain = graspCommand(d, view, GripperModel{}, o);
@@ -114,11 +122,7 @@ TEST(GraspCommand, APartLyingOnAWideBlockIsPinchedAboveTheBlockNotBesideIt) {
   s.add(block("base", 0.10, 0.10, 0.04), kMiddle);
   s.add(block("bar", 0.09, 0.02, 0.012), {kMiddle.x, kMiddle.y, 0.0, 0.04});
   const RgbdImage view = viewOf(s);
-  DecodedGrasp d;
-  d.robot = acrossY(kMiddle, 0.02, 0.0);
-  const Eigen::Vector2d px = view.camera.robotToPixel(Eigen::Vector3d(kMiddle.x, kMiddle.y, 0.052));
-  d.pixel.x = px.x();
-  d.pixel.y = px.y();
+  const DecodedGrasp d = decodedAt(view, acrossY(kMiddle, 0.02, 0.0), 0.052);
   CommandOptions o;
   o.raise_to_clear = false;
   const auto deep = graspCommand(d, view, GripperModel{}, o);
