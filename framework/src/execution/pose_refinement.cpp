@@ -180,11 +180,18 @@ PoseRefinement refinePose(const RgbdImage& view, const DecodedGrasp& g, const Po
     return out;
   }
   std::vector<Eigen::Vector2d> pts;
+  std::vector<double> heights;     // of each point, for the head's rim band ...
+  std::vector<cv::Vec3f> colours;  // ... and the colour of its pixel
   for (int y = 0; y < surface->roi.height; ++y)
     for (int x = 0; x < surface->roi.width; ++x)
       if (surface->mask.at<uchar>(y, x)) {
-        const Eigen::Vector2d p = surface->points[std::size_t(y * surface->roi.width + x)].head<2>();
-        if ((p - dec.p1).norm() <= o.max_radius_m) pts.push_back(p);
+        const Eigen::Vector3d& p3 = surface->points[std::size_t(y * surface->roi.width + x)];
+        const Eigen::Vector2d p = p3.head<2>();
+        if ((p - dec.p1).norm() > o.max_radius_m) continue;
+        pts.push_back(p);
+        heights.push_back(p3.z());
+        const cv::Point px(surface->roi.x + x, surface->roi.y + y);
+        colours.push_back(view.rgb.empty() ? cv::Vec3f() : cv::Vec3f(view.rgb.at<cv::Vec3b>(px)));
       }
   if (pts.size() < 30) {
     out.reason = fmt::format("only {} pixels of object near p1 in the depth image", pts.size());
@@ -272,8 +279,26 @@ PoseRefinement refinePose(const RgbdImage& view, const DecodedGrasp& g, const Po
   }
   pose.axis_change_deg = angleBetweenDeg(dec.p2 - dec.p1, pose.axis);
 
+  // Which end is the head by what the camera sees; where its cue is clear and puts the head
+  // at the other end, the axis turns round and p2 is mirrored there (as far from the middle).
+  if (o.head_end.by_width || o.head_end.by_band) {
+    std::vector<OutlineSample> samples(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      samples[i] = {(pts[i] - pose.centre).dot(pose.axis), (pts[i] - pose.centre).dot(perp(pose.axis)), heights[i],
+                    colours[i]};
+    pose.head_end = headEndSeen(pose.section_t, pose.section_width, samples, pose.half_length_m, o.head_end);
+    if (pose.head_end.side < 0) {
+      pose.head_turned = true;
+      pose.axis = -pose.axis;
+      pose.head_yaw_rad = std::atan2(pose.axis.y(), pose.axis.x());
+      for (double& t : pose.section_t) t = -t;
+    }
+  }
+  // Along the axis towards the head; mirrored when the head was turned round.
+  const double t2_decoded = (dec.p2 - pose.centre).dot(pose.axis) * (pose.head_turned ? -1.0 : 1.0);
+
   const double t1 = std::clamp((dec.p1 - pose.centre).dot(pose.axis), -pose.half_length_m, pose.half_length_m);
-  const double t2_raw = (dec.p2 - pose.centre).dot(pose.axis);
+  const double t2_raw = t2_decoded;
   const double t2 = std::clamp(t2_raw, -pose.half_length_m, pose.half_length_m);
   std::tie(pose.p1, pose.p1_px) = onSurface(view, pose.centre + t1 * pose.axis, g.robot.position.z());
   std::tie(pose.p2, pose.p2_px) = onSurface(view, pose.centre + t2 * pose.axis, g.robot.position.z());
@@ -287,10 +312,12 @@ PoseRefinement refinePose(const RgbdImage& view, const DecodedGrasp& g, const Po
     out.reason = fmt::format("the outline in depth has no clear long axis (extents {:.2f} : 1, at least {:.2f} needed) "
                              "and its surface slopes every way (anisotropy {:.2f}, at least {:.2f} needed)",
                              pose.elongation, o.min_elongation, slope.anisotropy, o.min_slope_anisotropy);
-  } else if (pose.axis_change_deg > o.max_axis_disagreement_deg) {
+  } else if (const double most = pose.head_end.side != 0 ? o.max_axis_disagreement_with_cue_deg
+                                                           : o.max_axis_disagreement_deg;
+             pose.axis_change_deg > most) {
     out.refusal = PoseRefusal::AxisDisagrees;
-    out.reason = fmt::format("p1 -> p2 is {:.0f} degrees from the outline's axis in depth (at most {:.0f})",
-                             pose.axis_change_deg, o.max_axis_disagreement_deg);
+    out.reason = fmt::format("p1 -> p2 is {:.0f} degrees from the outline's axis in depth (at most {:.0f}{})",
+                             pose.axis_change_deg, most, pose.head_end.side != 0 ? " with the head's end seen" : "");
   } else if (off_object > o.max_head_off_object_m) {
     out.refusal = PoseRefusal::HeadNotFound;
     out.reason = fmt::format("p2 lies {:.1f} mm off the object's outline in depth (at most {:.1f})",
@@ -301,9 +328,10 @@ PoseRefinement refinePose(const RgbdImage& view, const DecodedGrasp& g, const Po
                              t2_raw * 1000, 2000 * pose.half_length_m);
   } else {
     out.refusal = PoseRefusal::None;
-    out.reason = fmt::format("axis moved {:.1f} degrees, p1 {:.1f} mm, p2 {:.1f} mm by the depth",
+    out.reason = fmt::format("axis moved {:.1f} degrees, p1 {:.1f} mm, p2 {:.1f} mm by the depth{}",
                              pose.axis_change_deg, (pose.p1.head<2>() - dec.p1).norm() * 1000,
-                             (pose.p2.head<2>() - dec.p2).norm() * 1000);
+                             (pose.p2.head<2>() - dec.p2).norm() * 1000,
+                             pose.head_turned ? "; head turned to the other end: " + pose.head_end.reason : "");
   }
   return out;
 }

@@ -33,6 +33,8 @@ plugin::ParamSchema InsertionExecutor::schema() {
          "contradicts; false: the decoded grasp as it is, the TCP straight over the hole");
   s.number("min_elongation", 1.5, "the peg's outline in depth must be at least this much longer than wide")
       .range(1.0, 20.0);
+  s.flag("tip_by_width", true,
+         "the clearly narrower end in depth (the tip beside the knob) is the tip, whichever end the decoder's p2 is at");
   s.number("max_axis_disagreement_deg", 30.0, "largest angle between the decoded p1 -> p2 and the axis in depth")
       .range(0.0, 180.0);
   s.integer("grasp_candidates", 5, "grasps along the refined shaft tried in turn when the planner refuses one")
@@ -65,6 +67,7 @@ InsertionExecutor::InsertionExecutor(const plugin::Params& p)
   search_.contact_force_n = p.get<double>("contact_force_n");
   pose_options_.min_elongation = p.get<double>("min_elongation");
   pose_options_.max_axis_disagreement_deg = p.get<double>("max_axis_disagreement_deg");
+  pose_options_.head_end.by_width = p.get<bool>("tip_by_width");
   readGraspCommandParams(p, gripper_, command_);
   physics_ = physics::graspEvaluatorFrom(p);
 }
@@ -104,6 +107,7 @@ EpisodeResult InsertionExecutor::attempt(ExecutionContext& ctx) {
   if (refine_pose_) {
     refined = refinePose(per.view, *g, pose_options_);
     if (refined.pose) pose = refined.pose;
+    if (pose) r.metrics.emplace_back("tip_turned", pose->head_turned ? 1.0 : 0.0);
   }
   if (truth >= 0 && hasSecondPoint(*w.scene().objects[std::size_t(truth)].model)) {
     pose_line = log_.addPoseOf(dec, pose, w.scene().objects[std::size_t(truth)], r.metrics);

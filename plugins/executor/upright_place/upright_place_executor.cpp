@@ -32,6 +32,10 @@ plugin::ParamSchema UprightPlaceExecutor::schema() {
          "contradicts; false: the decoded grasp as it is");
   s.number("min_elongation", 1.5, "the object's outline in depth must be at least this much longer than wide")
       .range(1.0, 20.0);
+  s.flag("head_by_width", true,
+         "the clearly narrower end in depth (a bottle's neck) is the head, whichever end the decoder's p2 is at");
+  s.flag("head_by_rim_band", true,
+         "where the ends are as wide (a mug), the end with a band of another colour (the mug's rim) is the head");
   s.number("max_axis_disagreement_deg", 30.0, "largest angle between the decoded p1 -> p2 and the axis in depth")
       .range(0.0, 180.0);
   s.integer("grasp_candidates", 13, "grasps along the refined body tried in turn when the planner refuses one")
@@ -61,6 +65,8 @@ UprightPlaceExecutor::UprightPlaceExecutor(const plugin::Params& p)
   place_xy_ = {xy[0], xy[1]};
   pose_options_.min_elongation = p.get<double>("min_elongation");
   pose_options_.max_axis_disagreement_deg = p.get<double>("max_axis_disagreement_deg");
+  pose_options_.head_end.by_width = p.get<bool>("head_by_width");
+  pose_options_.head_end.by_band = p.get<bool>("head_by_rim_band");
   readGraspCommandParams(p, gripper_, command_);
   physics_ = physics::graspEvaluatorFrom(p);
 }
@@ -105,6 +111,7 @@ EpisodeResult UprightPlaceExecutor::attempts(ExecutionContext& ctx) {
     if (refine_pose_) {
       refined = refinePose(per.view, *g, pose_options_);
       pose = refined.pose;
+      if (pose && attempt == 0) r.metrics.emplace_back("head_turned", pose->head_turned ? 1.0 : 0.0);
     }
     if (const int truth = nearestInstance(w.scene(), target, dec.p1);
         truth >= 0 && attempt == 0 && hasSecondPoint(*w.scene().objects[std::size_t(truth)].model)) {

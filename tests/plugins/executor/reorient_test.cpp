@@ -52,6 +52,24 @@ world::Scene pegScene(double peg_d = 0.02) {
   return s;
 }
 
+/// A peg like test::peg's with a knob at its -x end, half as wide again as the shaft.
+std::shared_ptr<const world::ObjectModel> knobbedPeg(const std::string& id, double d) {
+  world::ObjectModel m{id, "peg", {}, {}};
+  m.parts.push_back(prism("shaft", rect(-0.04, -d / 2, 0.04, d / 2), d, 700, 0.5));
+  m.parts.push_back(prism("knob", rect(-0.052, -0.75 * d, -0.036, 0.75 * d), d, 700, 0.5));
+  m.points.push_back(point("shaft", {-0.01, 0}, d + 0.014, Eigen::Vector2d(0.037, 0)));
+  m.validate();
+  return std::make_shared<const world::ObjectModel>(m);
+}
+
+world::Scene knobbedPegScene(double peg_d = 0.02) {
+  world::Scene s;
+  s.add(knobbedPeg("peg", peg_d), {0.40, 0.10, 0.0, 0.0});
+  s.add(holeBlock("block", 0.013), {0.50, -0.05, 0.0, 0.0});
+  s.add(block("distractor", 0.05, 0.03, 0.02), {0.33, -0.12, 0.0, 0.0});
+  return s;
+}
+
 /// Refuses every grasp within `radius` of `xy` (a neighbour in the way there), accepts others.
 class NearRefusingPlanner : public MotionPlanner {
  public:
@@ -90,13 +108,27 @@ TEST(UprightPlace, StandsTheBottleHeadUpWhenTheHeadIsSeenRight) {
   EXPECT_NEAR(b.pose.x, 0.55, 0.03);
 }
 
-TEST(UprightPlace, AHeadSeenTheWrongWayRoundStandsItOnItsHead) {
+TEST(UprightPlace, AHeadSeenAtTheFootIsTurnedToTheNarrowNeckBeforeTheArmMoves) {
   auto env = episode(bottleScene(), "bottle", "bottle");
   upright_place::UprightPlaceExecutor ex(plugin::Params::defaults(upright_place::UprightPlaceExecutor::schema()));
-  // p2 on the body's far end: on the object, so the depth cannot tell it is not the head.
+  // p2 on the body's far end (the foot): on the object, but the depth shows the neck at the other end.
   const EpisodeResult r = runWith(ex, *env, twoPoint(0.45, 0.0, 0.05, 0.07, 270.0, 0.05), nullptr, "upright_flip");
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_EQ(metric(r, "standing"), 1) << r.message;
+  EXPECT_EQ(metric(r, "head_turned"), 1) << r.message;
+  EXPECT_LT(metric(r, "axis_error_deg"), 2.0) << r.message;
+}
+
+TEST(UprightPlace, WithoutTheHeadCuesAHeadSeenAtTheFootStandsItOnItsHead) {
+  auto env = episode(bottleScene(), "bottle", "bottle");
+  plugin::Params p = plugin::Params::defaults(upright_place::UprightPlaceExecutor::schema());
+  p.set("head_by_width", false);
+  p.set("head_by_rim_band", false);
+  upright_place::UprightPlaceExecutor ex(p);
+  const EpisodeResult r = runWith(ex, *env, twoPoint(0.45, 0.0, 0.05, 0.07, 270.0, 0.05), nullptr, "upright_flip_off");
   EXPECT_FALSE(r.success);
   EXPECT_EQ(metric(r, "upside_down"), 1) << r.message;
+  EXPECT_EQ(metric(r, "head_turned"), 0) << r.message;
 }
 
 TEST(UprightPlace, AHeadSeenOffTheObjectIsRefusedBeforeTheArmMoves) {
@@ -178,11 +210,32 @@ TEST(Insertion, InsertsThePegIntoTheHoleFoundInDepth) {
   EXPECT_NEAR(env->scene().surfaceHeightAt({0.50, -0.05}), 0.08, 0.002);  // the peg stands in the hole
 }
 
-TEST(Insertion, ATipSeenTheWrongWayRoundIsTilted) {
+TEST(Insertion, ATipSeenAtTheOtherEndOfAPegWhoseEndsLookAlikeIsTilted) {
   auto env = episode(pegScene(), "peg", "block");
   insertion::InsertionExecutor ex(plugin::Params::defaults(insertion::InsertionExecutor::schema()));
-  // p2 on the knob's end: on the peg, so the depth cannot tell it is not the tip.
+  // p2 on the shaft's other end: this peg has no knob, so the depth cannot tell it is not the tip.
   const EpisodeResult r = runWith(ex, *env, twoPoint(0.39, 0.10, 0.02, 0.034, 270.0, 0.027), nullptr, "insert_flip");
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(metric(r, "tilted"), 1) << r.message;
+  EXPECT_EQ(metric(r, "tip_turned"), 0) << r.message;
+}
+
+TEST(Insertion, ATipSeenAtTheKnobIsTurnedToTheNarrowerEndAndInserts) {
+  auto env = episode(knobbedPegScene(), "peg", "block");
+  insertion::InsertionExecutor ex(plugin::Params::defaults(insertion::InsertionExecutor::schema()));
+  // p2 at the knob's end, where the decoder put it; the knob is wider in depth than the tip.
+  const EpisodeResult r = runWith(ex, *env, twoPoint(0.39, 0.10, 0.02, 0.034, 270.0, 0.027), nullptr, "insert_knob");
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_EQ(metric(r, "inserted"), 1) << r.message;
+  EXPECT_EQ(metric(r, "tip_turned"), 1) << r.message;
+}
+
+TEST(Insertion, WithoutTheWidthCueATipSeenAtTheKnobIsTilted) {
+  auto env = episode(knobbedPegScene(), "peg", "block");
+  plugin::Params p = plugin::Params::defaults(insertion::InsertionExecutor::schema());
+  p.set("tip_by_width", false);
+  insertion::InsertionExecutor ex(p);
+  const EpisodeResult r = runWith(ex, *env, twoPoint(0.39, 0.10, 0.02, 0.034, 270.0, 0.027), nullptr, "insert_knob_off");
   EXPECT_FALSE(r.success);
   EXPECT_EQ(metric(r, "tilted"), 1) << r.message;
 }

@@ -10,9 +10,11 @@
 /// p1 is cut out, its principal axis taken (or, for an outline nearly as wide as long, the
 /// direction in which its round surface does not slope), then straightened to the midline of its
 /// cross-sections (a mug's handle or a bottle's narrow neck does not pull it aside), and p1
-/// and p2 are moved onto that midline. The decoder still says which end is the head (p2's
-/// side); the depth only says where the axis is and whether the decoded points agree with
-/// it, so a pose the depth contradicts can be refused before the arm moves.
+/// and p2 are moved onto that midline. Which end is the head is the decoder's (p2's side)
+/// unless the camera's own cue says otherwise (`head_end.h`: the narrower end in depth, a rim
+/// band in colour): then the axis is turned round and p2 mirrored to the other end. The depth
+/// also says whether the decoded points agree with the axis, so a pose the depth contradicts
+/// can be refused before the arm moves.
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +23,7 @@
 
 #include "fewgrasp/core/grasp.h"
 #include "fewgrasp/core/rgbd_image.h"
+#include "fewgrasp/execution/head_end.h"
 #include "fewgrasp/world/scene.h"
 
 namespace fewgrasp::execution {
@@ -45,11 +48,16 @@ struct PoseRefinementOptions {
   double min_slope_anisotropy = 0.8;
   /// The decoded p1 -> p2 direction may differ from the depth's axis by at most this much.
   double max_axis_disagreement_deg = 30.0;
+  /// ... or this much where the camera's head-end cue is clear (`head_end`): the decoded
+  /// p2's direction then decides nothing, the axis is the depth's and the head the cue's.
+  double max_axis_disagreement_with_cue_deg = 60.0;
   /// p2 must lie on the object (within this of its outline) ...
   double max_head_off_object_m = 0.010;
   /// ... and in the outer part of its side: at least this fraction of the half-length from
   /// the outline's middle, else the head is not found (which end is the head is unclear).
   double min_head_fraction = 0.3;
+  /// Which end is the head from what the camera sees (off by default: the decoder's end).
+  HeadEndOptions head_end;
 };
 
 /// Why a decoded pose was refused.
@@ -78,6 +86,8 @@ struct RefinedPose {
   bool axis_from_slope = false; ///< the outline was too square: the axis came from the surface's slope
   double axis_change_deg = 0;   ///< angle between the decoded p1 -> p2 and `axis`
   std::size_t pixels = 0;       ///< outline pixels used
+  HeadEnd head_end;             ///< what the camera's cues said of the head's end (+1: the decoder's end)
+  bool head_turned = false;     ///< the cues put the head at the other end than the decoder's p2
   /// Along-axis positions (m from `centre`, towards p2) and widths of the cross-sections.
   std::vector<double> section_t, section_width;
   /// The outline's width across the axis at along-axis position t (m from `centre`), the
