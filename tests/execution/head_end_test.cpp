@@ -108,8 +108,9 @@ TEST(HeadEnd, APegDecodedWithItsTipAtTheKnobIsTurnedToTheNarrowerTip) {
 }
 
 TEST(HeadEnd, AMugDecodedWithItsOpeningAtItsFootIsTurnedToItsRimWhereTheRimStandsOut) {
-  // 30 mugs of every look: where the body's own pattern (stripes, dots) hides the rim, or
-  // the rim is the body's colour, the decoder's end is kept; never is a mug turned wrongly.
+  // 30 mugs of every look: the rim stands out by its colour or, on a striped or dotted body
+  // that shares it, by being of one colour; where neither is clear (the rim the body's
+  // colour) the decoder's end is kept; never is a mug turned wrongly.
   int turned = 0;
   for (int k = 0; k < 30; ++k) {
     const Seen seen = seeInstance("mug", k, true, cues(true, true));
@@ -123,7 +124,7 @@ TEST(HeadEnd, AMugDecodedWithItsOpeningAtItsFootIsTurnedToItsRimWhereTheRimStand
       EXPECT_LT(seen.error.axis_deg, 2.0) << k << ": " << describe(seen.error);
     }
   }
-  EXPECT_GE(turned, 18);
+  EXPECT_GE(turned, 22);
 }
 
 TEST(HeadEnd, AMugDecodedTheRightWayRoundIsNeverTurnedToItsFoot) {

@@ -50,6 +50,23 @@ double bandContrast(const std::vector<OutlineSample>& samples, double half_lengt
   return double(cv::norm(band - body));
 }
 
+// The share of the band's pixels at one end (near the midline, on top) within
+// `band_uniform_rgb` of the band's median colour: 1 for a band of one colour; -1 if unread.
+double bandUniformity(const std::vector<OutlineSample>& samples, double half_length, int sign, double max_s,
+                      double min_z, const HeadEndOptions& o) {
+  const double band_in = half_length - o.band_inset_m, band_out = band_in - o.band_length_m;
+  const double from = sign > 0 ? band_out : -band_in, to = sign > 0 ? band_in : -band_out;
+  cv::Vec3f median;
+  if (!medianColour(samples, from, to, max_s, min_z, median)) return -1;
+  int in = 0, near = 0;
+  for (const auto& p : samples)
+    if (p.t >= from && p.t <= to && std::abs(p.s) <= max_s && p.z >= min_z) {
+      ++in;
+      if (cv::norm(p.colour - median) <= o.band_uniform_rgb) ++near;
+    }
+  return in ? double(near) / in : -1;
+}
+
 // How much the body's own colour varies between places as far apart as a band and the body
 // next to it (stripes, dots, a two-tone split): the 75th percentile of the differences over
 // the middle of the body, clear of both ends' bands; -1 if too short to say.
@@ -118,8 +135,23 @@ HeadEnd headEndSeen(const std::vector<double>& section_t, const std::vector<doub
                              h.contrast_plus, h.contrast_minus, h.body_variation, widths);
       return h;
     }
-    h.reason = fmt::format("no end is clearly the head ({}; band contrasts {:.0f} and {:.0f}, the body's own {:.0f})",
-                           widths, h.contrast_plus, h.contrast_minus, h.body_variation);
+    // A patterned body (stripes, dots) may share the rim's colour; the rim is still one
+    // colour all across, where the body's end shows its pattern.
+    h.uniformity_plus = bandUniformity(samples, half_length, +1, max_s, min_z, o);
+    h.uniformity_minus = bandUniformity(samples, half_length, -1, max_s, min_z, o);
+    const double u_hi = std::max(h.uniformity_plus, h.uniformity_minus);
+    const double u_lo = std::min(h.uniformity_plus, h.uniformity_minus);
+    const std::string numbers =
+        fmt::format("{}; band contrasts {:.0f} and {:.0f}, the body's own {:.0f}; bands {:.0f} % and {:.0f} % of one colour",
+                    widths, h.contrast_plus, h.contrast_minus, h.body_variation, 100 * h.uniformity_plus,
+                    100 * h.uniformity_minus);
+    if (u_lo >= 0 && u_hi >= o.uniform_band_fraction && u_lo <= o.mixed_band_fraction) {
+      h.side = h.uniformity_plus > h.uniformity_minus ? +1 : -1;
+      h.cue = "rim band";
+      h.reason = fmt::format("the end with a band of one colour is the head ({})", numbers);
+      return h;
+    }
+    h.reason = fmt::format("no end is clearly the head ({})", numbers);
     return h;
   }
   h.reason = fmt::format("no end is clearly the head ({})", widths);

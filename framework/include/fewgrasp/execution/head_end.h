@@ -11,7 +11,8 @@
 ///  - a rim band, in colour: a mug lying on its side is as wide at its opening as at its
 ///    foot, and its round body hides the opening from above; what shows is the rim, a band at
 ///    the open end whose colour differs from the body next to it, where the foot's end is the
-///    body's own colour. Used only when the widths do not decide (a peg's knob is such a band
+///    body's own colour; on a patterned body (stripes, dots) that may share the rim's colour,
+///    the rim is the end's band of one colour where the other end shows the pattern. Used only when the widths do not decide (a peg's knob is such a band
 ///    at the end that is *not* the tip, so insertion does not use it).
 /// Where neither cue is clear the decoder's end is kept.
 #include <string>
@@ -37,6 +38,12 @@ struct HeadEndOptions {
   double band_contrast_ratio = 2.5;   ///< the head's band contrasts at least this many times the other end's ...
   /// ... and this many times the body's own colour changes over the same distance (stripes, dots).
   double band_over_body_ratio = 1.6;
+  /// Else (a patterned body that shares the rim's colour) the end whose band is of one colour
+  /// (at least this share of its pixels within `band_uniform_rgb` of its median) ...
+  double uniform_band_fraction = 0.9;
+  /// ... where the other end's is not (at most this share) is the head.
+  double mixed_band_fraction = 0.7;
+  double band_uniform_rgb = 30.0;
   double band_half_width_fraction = 0.3;  ///< colours are read this close to the midline (fraction of the width) ...
   /// ... and this high at least (fraction of the top's height): an end face the camera sees
   /// obliquely is shaded darker and is no band.
@@ -58,6 +65,7 @@ struct HeadEnd {
   double width_plus = 0, width_minus = 0;        ///< the ends' widths (m)
   double contrast_plus = -1, contrast_minus = -1;  ///< the ends' band contrasts (RGB; -1 not read)
   double body_variation = -1;  ///< the body's own colour changes over the same distance (RGB; -1 not read)
+  double uniformity_plus = -1, uniformity_minus = -1;  ///< share of each end's band of one colour (-1 not read)
   std::string reason;     ///< one line with the numbers
 };
 
