@@ -160,3 +160,12 @@ TEST(HeadEnd, ADecodedAxisFortyDegreesOffIsAcceptedOnlyWhereTheNarrowEndShowsThe
   EXPECT_LT(poseError(with.pose->p1.head<2>(), with.pose->p2.head<2>(), with.pose->head_yaw_rad, s.objects[0]).axis_deg,
             1.0);
 }
+
+TEST(HeadEnd, AnOutlineWithNoSectionsOrPixelsSaysNothingOfItsHead) {
+  HeadEndOptions o;
+  o.by_width = o.by_band = true;
+  const HeadEnd h = headEndSeen({}, {}, {}, 0.05, o);
+  EXPECT_EQ(h.side, 0) << h.reason;
+  EXPECT_TRUE(h.cue.empty());
+  EXPECT_EQ(h.contrast_plus, -1);
+}
