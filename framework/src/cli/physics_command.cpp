@@ -18,6 +18,7 @@ struct AgreeOptions {
   int condim = physics::ContactSettings{}.condim;
   double grip_force_n = execution::GripperModel{}.grip_force_n;
   std::string out;
+  std::string grasps_csv;
 };
 
 void addPhysicsCommand(CLI::App& app, const GlobalOptions&) {
@@ -36,6 +37,9 @@ void addPhysicsCommand(CLI::App& app, const GlobalOptions&) {
       ->check(CLI::IsMember({1, 3, 4, 6}));
   agree->add_option("--grip-force", opts->grip_force_n, "Squeezing force of each pad (N)")->check(CLI::Range(1.0, 1000.0));
   agree->add_option("--out", opts->out, "Also write the matrix (Markdown) to this file");
+  agree->add_option("--grasps-csv", opts->grasps_csv,
+                    "Also write every grasp (scene, object, part, profile, tip height, both verdicts and reasons) "
+                    "as CSV to this file");
   agree->callback([opts] {
     const auto t0 = std::chrono::steady_clock::now();
     const auto scenes = physics::drawTrialScenes(opts->draw);
@@ -45,10 +49,16 @@ void addPhysicsCommand(CLI::App& app, const GlobalOptions&) {
     physics::MujocoGraspEvaluator mujoco(contact);
     execution::GripperModel gripper;
     gripper.grip_force_n = opts->grip_force_n;
-    const auto m = physics::compareEvaluators(scenes, gripper, rules, mujoco, [&](int done) {
-      if (done % 10 == 0 || done == int(scenes.size()))
-        std::cerr << fmt::format("\r{}/{} scenes", done, scenes.size()) << std::flush;
-    });
+    std::string csv = physics::verdictsCsvHeader();
+    const auto m = physics::compareEvaluators(
+        scenes, gripper, rules, mujoco,
+        [&](int done) {
+          if (done % 10 == 0 || done == int(scenes.size()))
+            std::cerr << fmt::format("\r{}/{} scenes", done, scenes.size()) << std::flush;
+        },
+        [&](const physics::GraspVerdicts& v) {
+          if (!opts->grasps_csv.empty()) csv += physics::verdictsCsvRow(v);
+        });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::string text =
         fmt::format("Agreement (rows: rules, columns: MuJoCo condim {}, grip force {} N), {} scenes, seed {}\n\n{}",
@@ -56,6 +66,7 @@ void addPhysicsCommand(CLI::App& app, const GlobalOptions&) {
     std::cerr << "\n";
     std::cout << text << fmt::format("{:.0f} s\n", seconds);
     if (!opts->out.empty()) writeTextAtomically(opts->out, text);
+    if (!opts->grasps_csv.empty()) writeTextAtomically(opts->grasps_csv, csv);
   });
 }
 

@@ -134,19 +134,66 @@ std::string AgreementMatrix::markdown() const {
 
 AgreementMatrix compareEvaluators(const std::vector<TrialScene>& scenes, const execution::GripperModel& gripper,
                                   execution::GraspEvaluator& first, execution::GraspEvaluator& second,
-                                  const std::function<void(int)>& progress) {
+                                  const std::function<void(int)>& progress,
+                                  const std::function<void(const GraspVerdicts&)>& each) {
   AgreementMatrix m;
   m.first = first.name();
   m.second = second.name();
   int done = 0;
   for (const auto& t : scenes) {
     for (const auto& g : t.grasps) {
-      const auto a = first.evaluate(t.scene, gripper, g).status, b = second.evaluate(t.scene, gripper, g).status;
-      ++m.counts[std::size_t(a)][std::size_t(b)];
+      GraspVerdicts v{done, &t, &g, first.evaluate(t.scene, gripper, g), second.evaluate(t.scene, gripper, g)};
+      ++m.counts[std::size_t(v.first.status)][std::size_t(v.second.status)];
+      if (each) each(v);
     }
     if (progress) progress(++done);
   }
   return m;
+}
+
+namespace {
+
+std::string csvField(std::string s) {
+  for (char& ch : s)
+    if (ch == '"') ch = '\'';
+  return "\"" + s + "\"";
+}
+
+const char* profileName(world::ProfileKind k) {
+  switch (k) {
+    case world::ProfileKind::Prism: return "prism";
+    case world::ProfileKind::Dome: return "dome";
+    case world::ProfileKind::CylinderX: return "cylinder_x";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string verdictsCsvHeader() {
+  return "scene,clutter,object,part,profile,tip_z_mm,part_top_mm,first,second,first_reason,second_reason\n";
+}
+
+std::string verdictsCsvRow(const GraspVerdicts& v) {
+  const world::Scene& scene = v.trial->scene;
+  const int object = v.first.object >= 0 ? v.first.object : v.second.object;
+  std::string id, part, profile;
+  double top = 0;
+  if (object >= 0 && object < int(scene.objects.size())) {
+    const world::PlacedObject& o = scene.objects[std::size_t(object)];
+    id = o.model->id;
+    const std::string& named = !v.first.part.empty() ? v.first.part : v.second.part;
+    for (const auto& p : o.model->parts)
+      if (named.rfind(p.name, 0) == 0) {
+        part = p.name;
+        profile = profileName(p.profile.kind);
+        top = o.pose.base_z + p.profile.bottom_m + p.profile.height_m;
+        break;
+      }
+  }
+  return fmt::format("{},{},{},{},{},{:.1f},{:.1f},{},{},{},{}\n", v.scene, world::toString(v.trial->clutter), id, part,
+                     profile, 1000 * v.grasp->position.z(), 1000 * top, execution::toString(v.first.status),
+                     execution::toString(v.second.status), csvField(v.first.reason), csvField(v.second.reason));
 }
 
 }  // namespace fewgrasp::physics

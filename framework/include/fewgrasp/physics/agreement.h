@@ -59,10 +59,25 @@ struct AgreementMatrix {
   std::string markdown() const;
 };
 
+/// One grasp of the study and both verdicts (for a per-grasp table).
+struct GraspVerdicts {
+  int scene = 0;                      ///< index into the scenes evaluated
+  const TrialScene* trial = nullptr;
+  const InstanceGrasp* grasp = nullptr;
+  execution::GraspOutcome first, second;
+};
+
 /// Evaluates every grasp of `scenes` with both evaluators. `progress`, if given, is called
-/// after each scene with the scenes done.
+/// after each scene with the scenes done; `each`, if given, with every grasp's verdicts.
 AgreementMatrix compareEvaluators(const std::vector<TrialScene>& scenes, const execution::GripperModel& gripper,
                                   execution::GraspEvaluator& first, execution::GraspEvaluator& second,
-                                  const std::function<void(int)>& progress = {});
+                                  const std::function<void(int)>& progress = {},
+                                  const std::function<void(const GraspVerdicts&)>& each = {});
+
+/// A CSV header and one row of a grasp's verdicts: scene, clutter, the object and part the first
+/// evaluator names (else the second's), the part's profile, the tip height over the part's top
+/// there, both statuses and both reasons.
+std::string verdictsCsvHeader();
+std::string verdictsCsvRow(const GraspVerdicts& v);
 
 }  // namespace fewgrasp::physics
