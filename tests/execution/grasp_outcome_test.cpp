@@ -154,6 +154,42 @@ TEST(GraspOutcome, HammerHeldByTheTailSlipsButNotNearTheHead) {
   EXPECT_EQ(evaluateGrasp(s, strong, grasp(0.45 - 0.08, 0, 0.01, kAcrossX, 0.042)).status, GraspStatus::Held);
 }
 
+// A half-cylinder of radius 12 mm lying along x (widest at the table), friction `mu`.
+world::Scene lyingHalfCylinder(double mu) {
+  world::ObjectModel m{"rod", "rod", {}, {}};
+  world::Part rod = prism("rod", rect(-0.04, -0.012, 0.04, 0.012), 0.012, 700, mu);
+  rod.profile.kind = world::ProfileKind::CylinderX;
+  m.parts.push_back(rod);
+  m.points.push_back(point("rod", {0, 0}, 0.034));
+  m.validate();
+  world::Scene s;
+  s.add(std::make_shared<const world::ObjectModel>(m), {0.45, 0.0, 0.0, 0.0});
+  return s;
+}
+
+TEST(GraspOutcome, PadsOnAFlankSteeperThanTheFrictionAngleSqueezeThePartOut) {
+  // On a round section the flank at height z is tilted asin(z / r) above the squeeze: 30
+  // degrees half-way up, 14.5 degrees a quarter of the way. mu 0.5 holds within 26.6 degrees.
+  const auto high = evaluateGrasp(lyingHalfCylinder(0.5), GripperModel{}, grasp(0.45, 0, 0.006, kAcrossX, 0.034));
+  EXPECT_EQ(high.status, GraspStatus::Slipped) << high.reason;
+  EXPECT_NEAR(high.flank_deg, 30.0, 1.0);
+  EXPECT_NE(high.reason.find("friction angle"), std::string::npos) << high.reason;
+  const auto low = evaluateGrasp(lyingHalfCylinder(0.5), GripperModel{}, grasp(0.45, 0, 0.003, kAcrossX, 0.034));
+  EXPECT_EQ(low.status, GraspStatus::Held) << low.reason;
+  EXPECT_NEAR(low.flank_deg, 14.5, 1.0);
+  // A grippier surface (mu 0.8: 38.7 degrees) holds half-way up too, with less friction to
+  // spare than on a vertical wall.
+  const auto grippy = evaluateGrasp(lyingHalfCylinder(0.8), GripperModel{}, grasp(0.45, 0, 0.006, kAcrossX, 0.034));
+  EXPECT_EQ(grippy.status, GraspStatus::Held) << grippy.reason;
+  EXPECT_LT(grippy.friction_torque_nm, 2 * 0.8 * GripperModel{}.grip_force_n * GripperModel{}.pad_torsion_radius_m);
+}
+
+TEST(GraspOutcome, VerticalWallsHaveNoFlankTilt) {
+  const auto o = evaluateGrasp(oneBlock(), GripperModel{}, grasp(0.45, 0, 0.01, kAcrossX, 0.045));
+  ASSERT_EQ(o.status, GraspStatus::Held) << o.reason;
+  EXPECT_DOUBLE_EQ(o.flank_deg, 0.0);
+}
+
 TEST(GraspOutcome, ObjectHeavierThanThePadsHoldSlips) {
   world::Scene s;
   s.add(block("lead", 0.08, 0.03, 0.02, 200000.0), {0.45, 0.0, 0.0, 0.0});  // ~9.6 kg

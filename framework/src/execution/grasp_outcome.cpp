@@ -73,6 +73,40 @@ std::pair<double, int> highestAbove(const world::Scene& scene, const std::vector
   return {top, who};
 }
 
+// Where a pad closing along `inward` * d (+1: it comes from -s) first meets object `o`'s
+// material at height zq, searching from `start` at most `far` on; refined to a micrometre.
+std::optional<double> padContact(const world::PlacedObject& o, const Eigen::Vector2d& c, const Eigen::Vector2d& d,
+                                 double zq, double start, int inward, double far) {
+  auto solid = [&](double at) { return partAt(o, c + at * d, zq).has_value(); };
+  if (solid(start)) return start;
+  for (int k = 1; k * kStep <= far; ++k) {
+    const double at = start + inward * k * kStep;
+    if (!solid(at)) continue;
+    double free = at - inward * kStep, hit = at;
+    for (int it = 0; it < 10; ++it) {
+      const double mid = (free + hit) / 2;
+      (solid(mid) ? hit : free) = mid;
+    }
+    return hit;
+  }
+  return std::nullopt;
+}
+
+// How far the flank of object `o` that a pad touches at s (at height z) recedes from that pad
+// per unit height: tan of its normal's tilt above the squeeze direction (central difference
+// over half a millimetre). 0 for a vertical wall, or one that overhangs; large where the tips
+// are at the very top.
+double flankSlope(const world::PlacedObject& o, const Eigen::Vector2d& c, const Eigen::Vector2d& d, double z, double s,
+                  int inward) {
+  constexpr double kHalf = 0.00025, kFar = 0.2;
+  const double start = s - inward * kStep;
+  const auto above = padContact(o, c, d, z + kHalf, start, inward, kFar);
+  if (!above) return kFar / kHalf;
+  const auto below = z - kHalf > 0 ? padContact(o, c, d, z - kHalf, start, inward, kFar) : std::nullopt;
+  const double from = below ? *below : s, dz = below ? 2 * kHalf : kHalf;
+  return std::max(0.0, inward * (*above - from)) / dz;
+}
+
 }  // namespace
 
 GraspOutcome evaluateGrasp(const world::Scene& scene, const GripperModel& g, const InstanceGrasp& grasp) {
@@ -191,17 +225,36 @@ GraspOutcome evaluateGrasp(const world::Scene& scene, const GripperModel& g, con
     return out;
   }
 
-  // 4. Lifting: the weight twists the object about the closing axis; pad friction resists.
+  // 4. Lifting. Each pad's bottom edge presses the part where its flank is at tip height; a
+  // flank that slopes inwards going up (a dome, a lying cylinder above its widest section) turns
+  // part of the squeeze downwards. Rigid Coulomb contact: a pad squeezing with P on a flank whose
+  // normal is tilted theta above the squeeze direction holds at most P * tan(atan(mu) - theta)
+  // upwards (negative: it pushes the part down out of the pads). On a vertical wall that is
+  // mu * P, the model's friction.
+  const double slope_a = flankSlope(obj, c, d, z, a.s, +1), slope_b = flankSlope(obj, c, d, z, b.s, -1);
+  const double theta_a = std::atan(slope_a), theta_b = std::atan(slope_b);
+  const double lift_a = std::tan(std::atan(pa.friction) - theta_a), lift_b = std::tan(std::atan(pb.friction) - theta_b);
+  out.flank_deg = std::max(theta_a, theta_b) * 180.0 / M_PI;
   const double mass = obj.model->mass();
-  const double mu = std::min(pa.friction, pb.friction);
   const Eigen::Vector2d com = obj.pose.toRobot(obj.model->centreOfMass()).head<2>();
   const double lever = std::abs((com - c).dot(n));
   out.weight_torque_nm = mass * kGravity * lever;
-  out.friction_torque_nm = 2.0 * mu * g.grip_force_n * g.pad_torsion_radius_m;
-  if (mass * kGravity > 2.0 * mu * g.grip_force_n) {
+  out.friction_torque_nm = (std::max(0.0, lift_a) + std::max(0.0, lift_b)) * g.grip_force_n * g.pad_torsion_radius_m;
+  if (lift_a + lift_b <= 0) {
+    const bool a_steeper = theta_a - std::atan(pa.friction) >= theta_b - std::atan(pb.friction);
+    out.status = GraspStatus::Slipped;
+    out.reason = fmt::format("the flank of the {} of {} at the pads slopes {:.0f} degrees, steeper than the friction "
+                             "angle {:.0f} degrees: the squeeze pushes it down out of the pads",
+                             a_steeper ? pa.name : pb.name, obj.model->id,
+                             (a_steeper ? theta_a : theta_b) * 180.0 / M_PI,
+                             std::atan(a_steeper ? pa.friction : pb.friction) * 180.0 / M_PI);
+    return out;
+  }
+  const double lift_force = (lift_a + lift_b) * g.grip_force_n;
+  if (mass * kGravity > lift_force) {
     out.status = GraspStatus::Slipped;
     out.reason = fmt::format("{} ({:.2f} kg) is heavier than the pads' friction holds ({:.1f} N)", obj.model->id, mass,
-                             2.0 * mu * g.grip_force_n);
+                             lift_force);
     return out;
   }
   if (out.weight_torque_nm > out.friction_torque_nm) {

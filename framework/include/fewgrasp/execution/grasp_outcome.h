@@ -8,9 +8,13 @@
 ///  2. the fingers close along the grasp line; the first material each finger meets at tip
 ///     height is its contact (nothing: Missed; two different objects: TwoObjects);
 ///  3. a fragile part at a contact is crushed: Damaged;
-///  4. the object is lifted: its weight, acting at the centre of mass, twists it about the
-///     closing axis; if that torque exceeds what pad friction holds (or the weight exceeds
-///     the pads' friction force) it slips: Slipped. Otherwise Held.
+///  4. the object is lifted: each pad presses the flank it touches at tip height; where that
+///     flank slopes inwards going up (a dome, a lying cylinder above its widest section) the
+///     squeeze pushes the part down, and a pad holds only P * tan(atan(mu) - tilt) upwards
+///     (none when the tilt exceeds the friction angle: Slipped). The weight, acting at the
+///     centre of mass, twists it about the closing axis; if that torque exceeds what pad
+///     friction holds (or the weight exceeds the pads' friction force) it slips: Slipped.
+///     Otherwise Held.
 #include <string>
 
 #include "fewgrasp/core/grasp.h"
@@ -46,6 +50,9 @@ struct GraspOutcome {
   double centring_offset_m = 0;
   double weight_torque_nm = 0;  ///< torque of the weight about the closing axis
   double friction_torque_nm = 0;///< torque the pads' friction holds
+  /// The steeper tilt of the two flanks the pads press, above the squeeze direction (degrees;
+  /// 0 on vertical walls).
+  double flank_deg = 0;
   std::string reason;     ///< one line for a person
   bool held() const { return status == GraspStatus::Held; }
 };
