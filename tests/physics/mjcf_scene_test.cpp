@@ -41,7 +41,8 @@ TEST(MjcfScene, TheContactSettingsAreTheDefaultsOfEveryGeom) {
   physics::ContactSettings c;
   c.condim = 4;
   const std::string xml = physics::sceneMjcf(world::Scene{}, execution::GripperModel{}, c);
-  EXPECT_THAT(xml, HasSubstr("<geom condim=\"4\" solref=\"0.01 1\" solimp=\"0.95 0.99 0.001\"/>"));
-  EXPECT_THAT(xml, HasSubstr("cone=\"elliptic\" impratio=\"10\""));
+  EXPECT_THAT(xml, HasSubstr("<geom condim=\"4\" solref=\"0.01 1\" solimp=\"0.99 0.999 0.001\"/>"));
+  EXPECT_THAT(xml, HasSubstr("cone=\"elliptic\" impratio=\"100\""));
+  EXPECT_THAT(xml, HasSubstr("<flag multiccd=\"enable\"/>"));
   EXPECT_THAT(xml, HasSubstr("<exclude body1=\"finger_a\" body2=\"finger_b\"/>"));
 }

@@ -188,3 +188,58 @@ TEST(MujocoGrasp, OnlyObjectsWithinTheHandsReachAndWhatTheyRestOnAreSimulated) {
   shifted.add(block("target", 0.08, 0.03, 0.02), {0.45, 0.0, 0.0, 0.0});
   EXPECT_EQ(physics.simulate(shifted, GripperModel{}, g).outcome.object, 1);
 }
+
+namespace {
+
+// One part as its own object at (0.45, 0), its designated point at the origin.
+world::Scene onePart(world::Part p) {
+  world::ObjectModel m{"part", "part", {}, {}};
+  m.points.push_back(point(p.name, {0, 0}, 0.03));
+  m.parts.push_back(std::move(p));
+  m.validate();
+  world::Scene s;
+  s.add(std::make_shared<const world::ObjectModel>(m), {0.45, 0.0, 0.0, 0.0});
+  return s;
+}
+
+std::vector<Eigen::Vector2d> circle(double r, int n) {
+  std::vector<Eigen::Vector2d> o;
+  for (int k = 0; k < n; ++k) o.emplace_back(r * std::cos(2 * M_PI * k / n), r * std::sin(2 * M_PI * k / n));
+  return o;
+}
+
+}  // namespace
+
+TEST(MujocoGrasp, ALightRoundDiscIsHeldNotSqueezedThroughThePads) {
+  // 25 mm across, 8 mm high, 2 g, a convex mesh: with softer contacts (solimp 0.95 / 0.99) and
+  // no contact mass the two 60 N pads passed through it and closed on nothing.
+  const world::Scene s = onePart(prism("disc", circle(0.0125, 16), 0.008, 500, 0.6));
+  MujocoGraspEvaluator physics;
+  const MujocoTrial t = physics.simulate(s, GripperModel{}, grasp(0.45, 0, 0.003, kAcrossX, 0.04));
+  EXPECT_EQ(t.outcome.status, GraspStatus::Held) << t.outcome.reason;
+  EXPECT_NEAR(t.opening_after_close_m, 0.025, 0.004);
+  ContactSettings soft;
+  soft.solimp_d0 = 0.95;
+  soft.solimp_dwidth = 0.99;
+  soft.min_contact_mass_kg = 0;
+  MujocoGraspEvaluator soft_physics(soft);
+  EXPECT_NE(soft_physics.simulate(s, GripperModel{}, grasp(0.45, 0, 0.003, kAcrossX, 0.04)).outcome.status,
+            GraspStatus::Held);
+}
+
+TEST(MujocoGrasp, PadsOnAFlankSteeperThanTheFrictionAngleLoseALyingHalfCylinder) {
+  // The outcome model's friction-cone rule, simulated: a half-cylinder of radius 12 mm at mu
+  // 0.5 (friction angle 26.6 degrees) holds with the tips 3.6 mm up (flank tilted 17.5
+  // degrees) and slips with them 6 mm up (30 degrees); at mu 0.8 (38.7 degrees) 6 mm holds.
+  auto rod = [](double mu) {
+    world::Part p = prism("rod", rect(-0.04, -0.012, 0.04, 0.012), 0.012, 700, mu);
+    p.profile.kind = world::ProfileKind::CylinderX;
+    return onePart(p);
+  };
+  MujocoGraspEvaluator physics;
+  const GripperModel g;
+  EXPECT_EQ(physics.simulate(rod(0.5), g, grasp(0.45, 0, 0.0036, kAcrossX, 0.034)).outcome.status, GraspStatus::Held);
+  EXPECT_EQ(physics.simulate(rod(0.5), g, grasp(0.45, 0, 0.006, kAcrossX, 0.034)).outcome.status,
+            GraspStatus::Slipped);
+  EXPECT_EQ(physics.simulate(rod(0.8), g, grasp(0.45, 0, 0.006, kAcrossX, 0.034)).outcome.status, GraspStatus::Held);
+}

@@ -176,12 +176,13 @@ std::string sceneMjcf(const world::Scene& scene, const execution::GripperModel& 
   std::string xml = fmt::format(
       "<mujoco model=\"fewgrasp_scene\">\n"
       "  <compiler angle=\"radian\" boundmass=\"1e-6\" boundinertia=\"1e-10\"/>\n"
-      "  <option timestep=\"{:.9g}\" cone=\"elliptic\" impratio=\"{:.9g}\" integrator=\"Euler\"/>\n"
+      "  <option timestep=\"{:.9g}\" cone=\"elliptic\" impratio=\"{:.9g}\" integrator=\"Euler\">\n"
+      "    <flag multiccd=\"{}\"/>\n  </option>\n"
       "  <size nconmax=\"{}\" njmax=\"{}\"/>\n"
       "  <default>\n"
       "    <geom condim=\"{}\" solref=\"{:.9g} {:.9g}\" solimp=\"{:.9g} {:.9g} {:.9g}\"/>\n"
       "  </default>\n",
-      c.timestep_s, c.impratio, ncon, 4 * ncon, c.condim, c.solref_timeconst_s, c.solref_damping_ratio, c.solimp_d0, c.solimp_dwidth,
+      c.timestep_s, c.impratio, c.multi_point_convex ? "enable" : "disable", ncon, 4 * ncon, c.condim, c.solref_timeconst_s, c.solref_damping_ratio, c.solimp_d0, c.solimp_dwidth,
       c.solimp_width_m);
   if (!assets.empty()) xml += "  <asset>\n" + assets + "  </asset>\n";
   xml += fmt::format("  <worldbody>\n    <geom name=\"{}\" type=\"plane\" size=\"3 3 0.1\" friction=\"{:.6g} {:.6g} 0.0001\"/>\n",

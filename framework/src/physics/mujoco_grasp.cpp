@@ -67,6 +67,8 @@ void ContactSettings::validate() const {
   need(std::isfinite(solimp_width_m) && solimp_width_m > 0, o, "solimp_width_m", solimp_width_m, "> 0");
   need(std::isfinite(impratio) && impratio >= 1, o, "impratio", impratio, ">= 1");
   need(std::isfinite(table_friction) && table_friction >= 0, o, "table_friction", table_friction, ">= 0");
+  need(std::isfinite(min_contact_mass_kg) && min_contact_mass_kg >= 0, o, "min_contact_mass_kg", min_contact_mass_kg,
+       ">= 0");
 }
 
 void GraspSequence::validate() const {
@@ -246,6 +248,17 @@ MujocoTrial MujocoGraspEvaluator::simulateNear(const world::Scene& scene, const 
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
       c->object_body.push_back(id(mjOBJ_BODY, fmt::format("obj{}", i).c_str()));
     c->hand_mass = m->body_subtreemass[c->hand];
+    // Light parts move under the pads as if they weighed contact.min_contact_mass_kg (armature
+    // on their free joints: inertia without weight), so that the soft contacts between two
+    // 60 N pads do not squeeze a few grams through a pad or let it creep; their weight is unchanged.
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      const int b = c->object_body[i];
+      const int dof = m->jnt_dofadr[m->body_jntadr[b]];
+      const double extra = std::max(0.0, contact_.min_contact_mass_kg - m->body_subtreemass[b]);
+      const double r = scene.objects[i].model->extentRadius();
+      for (int k = 0; k < 3; ++k) c->m->dof_armature[dof + k] = extra;
+      for (int k = 3; k < 6; ++k) c->m->dof_armature[dof + k] = extra * r * r;
+    }
     c->xml = std::move(xml);
     compiled_ = std::move(c);
     ++compilations_;
