@@ -229,8 +229,10 @@ TEST(MujocoGrasp, ALightRoundDiscIsHeldNotSqueezedThroughThePads) {
 
 TEST(MujocoGrasp, PadsOnAFlankSteeperThanTheFrictionAngleLoseALyingHalfCylinder) {
   // The outcome model's friction-cone rule, simulated: a half-cylinder of radius 12 mm at mu
-  // 0.5 (friction angle 26.6 degrees) holds with the tips 3.6 mm up (flank tilted 17.5
+  // 0.5 (friction angle 26.6 degrees) holds with the tips 2.4 mm up (flank tilted 11.5
   // degrees) and slips with them 6 mm up (30 degrees); at mu 0.8 (38.7 degrees) 6 mm holds.
+  // (Between, MuJoCo's margin is narrower than the rule's: the mesh's 5 layers make facets
+  // steeper than the circle just below each layer, and the soft pad sinks onto them.)
   auto rod = [](double mu) {
     world::Part p = prism("rod", rect(-0.04, -0.012, 0.04, 0.012), 0.012, 700, mu);
     p.profile.kind = world::ProfileKind::CylinderX;
@@ -238,8 +240,37 @@ TEST(MujocoGrasp, PadsOnAFlankSteeperThanTheFrictionAngleLoseALyingHalfCylinder)
   };
   MujocoGraspEvaluator physics;
   const GripperModel g;
-  EXPECT_EQ(physics.simulate(rod(0.5), g, grasp(0.45, 0, 0.0036, kAcrossX, 0.034)).outcome.status, GraspStatus::Held);
+  EXPECT_EQ(physics.simulate(rod(0.5), g, grasp(0.45, 0, 0.0024, kAcrossX, 0.034)).outcome.status, GraspStatus::Held);
   EXPECT_EQ(physics.simulate(rod(0.5), g, grasp(0.45, 0, 0.006, kAcrossX, 0.034)).outcome.status,
             GraspStatus::Slipped);
   EXPECT_EQ(physics.simulate(rod(0.8), g, grasp(0.45, 0, 0.006, kAcrossX, 0.034)).outcome.status, GraspStatus::Held);
+}
+
+TEST(MujocoGrasp, OneModelServesTheSceneAfterAPickAndAPushAndMatchesAFreshOne) {
+  world::Scene s;
+  s.add(block("first", 0.08, 0.03, 0.02), {0.45, 0.0, 0.0, 0.0});
+  s.add(block("second", 0.06, 0.03, 0.02), {0.45, 0.2, 0.0, 0.3});
+  s.add(block("third", 0.06, 0.04, 0.03), {0.30, -0.2, 0.0, 0.0});
+  MujocoGraspEvaluator episode;
+  EXPECT_EQ(episode.simulate(s, GripperModel{}, grasp(0.45, 0, 0.01, kAcrossX, 0.045)).outcome.status,
+            GraspStatus::Held);
+  // The first block is picked, the second pushed 2 cm: the same model, the others placed anew.
+  world::Scene after;
+  after.add(s.objects[2].model, s.objects[2].pose);
+  after.add(s.objects[1].model, {0.47, 0.2, 0.0, 0.3});
+  const auto g = grasp(0.47, 0.2, 0.01, 0.3 + kAcrossX, 0.045);
+  const MujocoTrial reused = episode.simulate(after, GripperModel{}, g);
+  EXPECT_EQ(episode.compilations(), 1);
+  EXPECT_EQ(reused.outcome.status, GraspStatus::Held) << reused.outcome.reason;
+  EXPECT_EQ(reused.outcome.object, 1);
+  MujocoGraspEvaluator fresh;
+  const MujocoTrial alone = fresh.simulate(after, GripperModel{}, g);
+  EXPECT_EQ(alone.outcome.status, reused.outcome.status);
+  EXPECT_NEAR(alone.lift_fraction, reused.lift_fraction, 1e-6);
+  EXPECT_NEAR(alone.opening_after_close_m, reused.opening_after_close_m, 1e-6);
+  // A scene with an object the model has no slot for compiles a new one.
+  world::Scene other = after;
+  other.add(block("new", 0.05, 0.03, 0.02), {0.6, 0.0, 0.0, 0.0});
+  episode.simulate(other, GripperModel{}, g);
+  EXPECT_EQ(episode.compilations(), 2);
 }

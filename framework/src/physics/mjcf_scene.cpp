@@ -176,7 +176,7 @@ std::string sceneMjcf(const world::Scene& scene, const execution::GripperModel& 
   std::string xml = fmt::format(
       "<mujoco model=\"fewgrasp_scene\">\n"
       "  <compiler angle=\"radian\" boundmass=\"1e-6\" boundinertia=\"1e-10\"/>\n"
-      "  <option timestep=\"{:.9g}\" cone=\"elliptic\" impratio=\"{:.9g}\" integrator=\"Euler\">\n"
+      "  <option timestep=\"{:.9g}\" cone=\"elliptic\" impratio=\"{:.9g}\" integrator=\"Euler\" jacobian=\"sparse\">\n"
       "    <flag multiccd=\"{}\"/>\n  </option>\n"
       "  <size nconmax=\"{}\" njmax=\"{}\"/>\n"
       "  <default>\n"

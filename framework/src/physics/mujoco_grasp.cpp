@@ -90,23 +90,45 @@ void GraspSequence::validate() const {
   positive("fragile_break_force_n", fragile_break_force_n);
 }
 
-/// The compiled model of one scene and the ids the trial needs.
+/// The compiled model of one scene and the ids the trial needs. Each object of the scene it was
+/// compiled from is a *slot*: a free body at the origin, placed per trial through its free
+/// joint's qpos, or parked out of reach with its collisions off. A later scene whose objects are
+/// all among the slots' models (the same scene after a pick, a push, another neighbourhood)
+/// reuses the model.
 struct MujocoGraspEvaluator::Compiled {
-  std::string xml;  // what it was compiled from: the cache key
+  std::string hand_key;  // the hand, contact settings and room it was compiled with
+  int room = 1;
   mjModel* m = nullptr;
   mjData* d = nullptr;
   int hand = -1, lift_qpos = -1, lift_dof = -1;
   int finger_qpos[2] = {-1, -1}, finger_dof[2] = {-1, -1}, finger_geom[2] = {-1, -1};
   int act_lift = -1, act_finger[2] = {-1, -1};
   int palm_geom = -1;
-  std::vector<int> geom_object, geom_part;  // per geom: scene object and part index, -1 for the rest
+  std::vector<int> geom_slot, geom_part;    // per geom: its slot and part index, -1 for the rest
   std::vector<char> geom_fragile;
-  std::vector<int> object_body;             // per scene object: its body id
+  std::vector<int> geom_contype, geom_conaffinity;  // as compiled (a parked slot's are set to 0)
+  std::vector<const world::ObjectModel*> slot_model;
+  std::vector<int> slot_body, slot_qpos, slot_dof;
+  std::vector<std::vector<int>> slot_geoms;
   double hand_mass = 0;
 
   ~Compiled() {
     if (d) mj_deleteData(d);
     if (m) mj_deleteModel(m);
+  }
+
+  // Slots for the objects of `scene` (one each, same model), or empty if some model has none.
+  std::vector<int> slotsFor(const world::Scene& scene) const {
+    std::vector<char> used(slot_model.size(), 0);
+    std::vector<int> out;
+    for (const auto& o : scene.objects) {
+      std::size_t k = 0;
+      while (k < slot_model.size() && (used[k] || slot_model[k] != o.model.get())) ++k;
+      if (k == slot_model.size()) return {};
+      used[k] = 1;
+      out.push_back(int(k));
+    }
+    return out;
   }
 };
 
@@ -162,9 +184,12 @@ MujocoTrial MujocoGraspEvaluator::simulate(const world::Scene& scene, const exec
   near.table = scene.table;
   for (int i : kept) near.objects.push_back(scene.objects[std::size_t(i)]);
   MujocoTrial t;
-  for (int room = 1;; room *= 2) {
+  for (int room = compiled_ ? compiled_->room : 1;; room *= 2) {
     try {
-      t = simulateNear(near, g, grasp, room);
+      const std::vector<int> slots = prepare(scene, g, room);
+      std::vector<int> near_slots;
+      for (int i : kept) near_slots.push_back(slots[std::size_t(i)]);
+      t = simulateNear(near, g, grasp, near_slots);
       break;
     } catch (const RoomFull&) {
       if (room >= 64) throw UsageError("MuJoCo ran out of contact room even with 64 times the usual room");
@@ -176,8 +201,90 @@ MujocoTrial MujocoGraspEvaluator::simulate(const world::Scene& scene, const exec
   return t;
 }
 
+std::vector<int> MujocoGraspEvaluator::prepare(const world::Scene& full, const execution::GripperModel& g, int room) {
+  const std::string hand_key = sceneMjcf(world::Scene{}, g, contact_, nullptr, room);
+  if (compiled_ && compiled_->hand_key == hand_key && compiled_->room == room) {
+    std::vector<int> slots = compiled_->slotsFor(full);
+    if (slots.size() == full.objects.size()) return slots;
+  }
+  // A new model: every object of `full` a slot, at the origin (its pose goes in qpos per trial).
+  world::Scene canonical;
+  canonical.table = full.table;
+  for (const auto& o : full.objects) canonical.objects.push_back({o.model, world::Pose2{}});
+  std::vector<PartGeoms> part_geoms;
+  const std::string xml = sceneMjcf(canonical, g, contact_, &part_geoms, room);
+  compiled_.reset();
+  auto c = std::make_unique<Compiled>();
+  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: never on the stack
+  mj_defaultVFS(vfs.get());
+  const char* file = "fewgrasp_scene.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), file, int(xml.size())) != 0)
+    throw InputError("MuJoCo: could not make the in-memory model file");
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file)], xml.data(), xml.size());
+  char error[1000] = "";
+  c->m = mj_loadXML(file, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (!c->m) throw InputError(std::string("MuJoCo refused the scene's model: ") + error);
+  c->d = mj_makeData(c->m);
+  mjModel* m = c->m;
+  auto id = [&](int type, const char* name) {
+    const int i = mj_name2id(m, type, name);
+    if (i < 0) throw UsageError(std::string("MuJoCo scene model lacks ") + name);
+    return i;
+  };
+  c->hand = id(mjOBJ_BODY, MjcfNames::hand);
+  const int lift = id(mjOBJ_JOINT, MjcfNames::lift_joint);
+  c->lift_qpos = m->jnt_qposadr[lift];
+  c->lift_dof = m->jnt_dofadr[lift];
+  c->act_lift = id(mjOBJ_ACTUATOR, MjcfNames::lift_joint);
+  const char* fingers[2] = {MjcfNames::finger_a, MjcfNames::finger_b};
+  for (int k = 0; k < 2; ++k) {
+    const int j = id(mjOBJ_JOINT, fingers[k]);
+    c->finger_qpos[k] = m->jnt_qposadr[j];
+    c->finger_dof[k] = m->jnt_dofadr[j];
+    c->finger_geom[k] = id(mjOBJ_GEOM, fingers[k]);
+    c->act_finger[k] = id(mjOBJ_ACTUATOR, fingers[k]);
+  }
+  c->palm_geom = id(mjOBJ_GEOM, MjcfNames::palm);
+  c->geom_slot.assign(std::size_t(m->ngeom), -1);
+  c->geom_part.assign(std::size_t(m->ngeom), -1);
+  c->geom_fragile.assign(std::size_t(m->ngeom), 0);
+  c->geom_contype.assign(m->geom_contype, m->geom_contype + m->ngeom);
+  c->geom_conaffinity.assign(m->geom_conaffinity, m->geom_conaffinity + m->ngeom);
+  c->slot_geoms.resize(full.objects.size());
+  for (const auto& pg : part_geoms)
+    for (const auto& name : pg.geoms) {
+      const int gi = id(mjOBJ_GEOM, name.c_str());
+      c->geom_slot[std::size_t(gi)] = pg.object;
+      c->geom_part[std::size_t(gi)] = pg.part;
+      c->geom_fragile[std::size_t(gi)] =
+          full.objects[std::size_t(pg.object)].model->parts[std::size_t(pg.part)].fragile ? 1 : 0;
+      c->slot_geoms[std::size_t(pg.object)].push_back(gi);
+    }
+  for (std::size_t i = 0; i < full.objects.size(); ++i) {
+    const int b = id(mjOBJ_BODY, fmt::format("obj{}", i).c_str());
+    c->slot_model.push_back(full.objects[i].model.get());
+    c->slot_body.push_back(b);
+    c->slot_qpos.push_back(m->jnt_qposadr[m->body_jntadr[b]]);
+    c->slot_dof.push_back(m->jnt_dofadr[m->body_jntadr[b]]);
+    // Light parts move under the pads as if they weighed contact.min_contact_mass_kg (armature
+    // on their free joints: inertia without weight), so that the soft contacts between two
+    // 60 N pads do not squeeze a few grams through a pad or let it creep; their weight is unchanged.
+    const double extra = std::max(0.0, contact_.min_contact_mass_kg - m->body_subtreemass[b]);
+    const double r = full.objects[i].model->extentRadius();
+    for (int k = 0; k < 3; ++k) m->dof_armature[c->slot_dof.back() + k] = extra;
+    for (int k = 3; k < 6; ++k) m->dof_armature[c->slot_dof.back() + k] = extra * r * r;
+  }
+  c->hand_mass = m->body_subtreemass[c->hand];
+  c->hand_key = hand_key;
+  c->room = room;
+  compiled_ = std::move(c);
+  ++compilations_;
+  return compiled_->slotsFor(full);
+}
+
 MujocoTrial MujocoGraspEvaluator::simulateNear(const world::Scene& scene, const execution::GripperModel& g,
-                                               const InstanceGrasp& grasp, int room) {
+                                               const InstanceGrasp& grasp, const std::vector<int>& slots) {
   MujocoTrial trial;
   GraspOutcome& out = trial.outcome;
   const double w = grasp.width_m, z = grasp.position.z();
@@ -197,76 +304,35 @@ MujocoTrial MujocoGraspEvaluator::simulateNear(const world::Scene& scene, const 
     return trial;
   }
 
-  // The model of this scene: compiled once, reused while the scene and the hand are the same.
-  std::vector<PartGeoms> part_geoms;
-  std::string xml = sceneMjcf(scene, g, contact_, &part_geoms, room);
-  if (!compiled_ || compiled_->xml != xml) {
-    compiled_.reset();
-    auto c = std::make_unique<Compiled>();
-    auto vfs = std::make_unique<mjVFS>();  // ~2 MB: never on the stack
-    mj_defaultVFS(vfs.get());
-    const char* file = "fewgrasp_scene.xml";
-    if (mj_makeEmptyFileVFS(vfs.get(), file, int(xml.size())) != 0)
-      throw InputError("MuJoCo: could not make the in-memory model file");
-    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file)], xml.data(), xml.size());
-    char error[1000] = "";
-    c->m = mj_loadXML(file, vfs.get(), error, sizeof error);
-    mj_deleteVFS(vfs.get());
-    if (!c->m) throw InputError(std::string("MuJoCo refused the scene's model: ") + error);
-    c->d = mj_makeData(c->m);
-    const mjModel* m = c->m;
-    auto id = [&](int type, const char* name) {
-      const int i = mj_name2id(m, type, name);
-      if (i < 0) throw UsageError(std::string("MuJoCo scene model lacks ") + name);
-      return i;
-    };
-    c->hand = id(mjOBJ_BODY, MjcfNames::hand);
-    const int lift = id(mjOBJ_JOINT, MjcfNames::lift_joint);
-    c->lift_qpos = m->jnt_qposadr[lift];
-    c->lift_dof = m->jnt_dofadr[lift];
-    c->act_lift = id(mjOBJ_ACTUATOR, MjcfNames::lift_joint);
-    const char* fingers[2] = {MjcfNames::finger_a, MjcfNames::finger_b};
-    for (int k = 0; k < 2; ++k) {
-      const int j = id(mjOBJ_JOINT, fingers[k]);
-      c->finger_qpos[k] = m->jnt_qposadr[j];
-      c->finger_dof[k] = m->jnt_dofadr[j];
-      c->finger_geom[k] = id(mjOBJ_GEOM, fingers[k]);
-      c->act_finger[k] = id(mjOBJ_ACTUATOR, fingers[k]);
-    }
-    c->palm_geom = id(mjOBJ_GEOM, MjcfNames::palm);
-    c->geom_object.assign(std::size_t(m->ngeom), -1);
-    c->geom_part.assign(std::size_t(m->ngeom), -1);
-    c->geom_fragile.assign(std::size_t(m->ngeom), 0);
-    for (const auto& pg : part_geoms)
-      for (const auto& name : pg.geoms) {
-        const int gi = id(mjOBJ_GEOM, name.c_str());
-        c->geom_object[std::size_t(gi)] = pg.object;
-        c->geom_part[std::size_t(gi)] = pg.part;
-        c->geom_fragile[std::size_t(gi)] =
-            scene.objects[std::size_t(pg.object)].model->parts[std::size_t(pg.part)].fragile ? 1 : 0;
-      }
-    for (std::size_t i = 0; i < scene.objects.size(); ++i)
-      c->object_body.push_back(id(mjOBJ_BODY, fmt::format("obj{}", i).c_str()));
-    c->hand_mass = m->body_subtreemass[c->hand];
-    // Light parts move under the pads as if they weighed contact.min_contact_mass_kg (armature
-    // on their free joints: inertia without weight), so that the soft contacts between two
-    // 60 N pads do not squeeze a few grams through a pad or let it creep; their weight is unchanged.
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      const int b = c->object_body[i];
-      const int dof = m->jnt_dofadr[m->body_jntadr[b]];
-      const double extra = std::max(0.0, contact_.min_contact_mass_kg - m->body_subtreemass[b]);
-      const double r = scene.objects[i].model->extentRadius();
-      for (int k = 0; k < 3; ++k) c->m->dof_armature[dof + k] = extra;
-      for (int k = 3; k < 6; ++k) c->m->dof_armature[dof + k] = extra * r * r;
-    }
-    c->xml = std::move(xml);
-    compiled_ = std::move(c);
-    ++compilations_;
-  }
   Compiled& c = *compiled_;
   mjModel* m = c.m;
   mjData* d = c.d;
   mj_resetData(m, d);
+
+  // This scene: its objects in their slots at their poses, the other slots parked apart far off
+  // the table with their collisions off.
+  std::vector<int> slot_object(c.slot_model.size(), -1);
+  for (std::size_t i = 0; i < slots.size(); ++i) slot_object[std::size_t(slots[i])] = int(i);
+  for (std::size_t k = 0; k < c.slot_model.size(); ++k) {
+    mjtNum* q = d->qpos + c.slot_qpos[k];
+    const int i = slot_object[k];
+    const world::Pose2 pose = i >= 0 ? scene.objects[std::size_t(i)].pose : world::Pose2{100.0 + 2.0 * double(k), 100.0, 0, 0};
+    q[0] = pose.x;
+    q[1] = pose.y;
+    q[2] = pose.base_z;
+    q[3] = std::cos(pose.yaw_rad / 2);
+    q[4] = q[5] = 0;
+    q[6] = std::sin(pose.yaw_rad / 2);
+    for (int gi : c.slot_geoms[k]) {
+      m->geom_contype[gi] = i >= 0 ? c.geom_contype[std::size_t(gi)] : 0;
+      m->geom_conaffinity[gi] = i >= 0 ? c.geom_conaffinity[std::size_t(gi)] : 0;
+    }
+  }
+  // The scene object a geom belongs to (-1: the table, the hand, a parked slot).
+  auto objectOf = [&](int geom) {
+    const int k = c.geom_slot[std::size_t(geom)];
+    return k < 0 ? -1 : slot_object[std::size_t(k)];
+  };
 
   // This grasp: the hand over the TCP, turned to the closing direction, with this grip force.
   m->body_pos[3 * c.hand + 0] = grasp.position.x();
@@ -337,7 +403,7 @@ MujocoTrial MujocoGraspEvaluator::simulateNear(const world::Scene& scene, const 
       const int other = con.geom1 == hand_geom ? con.geom2 : con.geom1;
       mjtNum f[6];
       mj_contactForce(m, d, i, f);
-      const int object = c.geom_object[std::size_t(other)];
+      const int object = objectOf(other);
       double& total = object_force[std::size_t(object + 1)];
       total += f[0];
       if (total > best.force) best = {object, c.geom_part[std::size_t(other)], total};
@@ -415,7 +481,7 @@ MujocoTrial MujocoGraspEvaluator::simulateNear(const world::Scene& scene, const 
   out.part = pa == pb ? pa : pa + "+" + pb;
   out.part_width_m = trial.opening_after_close_m;
   const Eigen::Vector2d d_close(std::cos(grasp.yaw_rad), std::sin(grasp.yaw_rad));
-  const int body = c.object_body[std::size_t(a.object)];
+  const int body = c.slot_body[std::size_t(slots[std::size_t(a.object)])];
   const Eigen::Vector3d xpos_closed(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
   const Eigen::Vector3d xpos_start = obj.pose.toRobot(Eigen::Vector2d::Zero());
   // The object's frame moved along the closing direction while the fingers centred it.

@@ -54,9 +54,11 @@ struct MujocoTrial {
   int steps = 0;                   ///< simulation steps run
 };
 
-/// MuJoCo as the grasp physics. The compiled model of the last scene is kept and reused while
-/// the scene and gripper geometry are unchanged (the hand's place, yaw and grip force are set
-/// per grasp). Deterministic: the same scene and grasp give the same trial. One thread at a time.
+/// MuJoCo as the grasp physics. One compiled model serves a scene: every object a free body
+/// placed per grasp through its joint (objects out of the hand's reach, or gone from the scene,
+/// parked far off with collisions off), the hand's place, yaw and grip force set per grasp. It
+/// is reused while the objects of the scene are among those it was compiled with (the same
+/// scene after a pick or a push) and the gripper geometry is the same. Deterministic: the same scene and grasp give the same trial. One thread at a time.
 class MujocoGraspEvaluator final : public execution::GraspEvaluator {
  public:
   /// Throws UsageError if a setting is out of range.
@@ -83,8 +85,12 @@ class MujocoGraspEvaluator final : public execution::GraspEvaluator {
 
  private:
   struct Compiled;
+  // Compiles a model with a slot per object of `full` unless the current one (of the same room)
+  // has a slot for each; returns each object's slot.
+  std::vector<int> prepare(const world::Scene& full, const execution::GripperModel& gripper, int room);
+  // One trial among the objects of `near`, object i in slot slots[i] of the current model.
   MujocoTrial simulateNear(const world::Scene& near, const execution::GripperModel& gripper, const InstanceGrasp& grasp,
-                           int room);
+                           const std::vector<int>& slots);
   ContactSettings contact_;
   GraspSequence sequence_;
   std::unique_ptr<Compiled> compiled_;
