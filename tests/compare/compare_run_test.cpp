@@ -5,14 +5,11 @@
 #include <fstream>
 #include <string>
 
-#include <unistd.h>
-
 #include "fewgrasp/core/atomic_file.h"
 #include "fewgrasp/core/error.h"
-#include "fewgrasp/dataset/generator.h"
 #include "fewgrasp/evaluation/compare_config.h"
 #include "fewgrasp/evaluation/compare_run.h"
-#include "fewgrasp/world/world_config.h"
+#include "tiny_dataset.h"
 
 namespace fewgrasp::evaluation {
 namespace {
@@ -21,14 +18,8 @@ namespace fs = std::filesystem;
 
 class CompareEndToEnd : public ::testing::Test {
  protected:
-  // One folder per test process: ctest runs the tests of this suite in parallel processes.
-  static fs::path root() { return fs::temp_directory_path() / ("fewgrasp_compare_e2e_" + std::to_string(::getpid())); }
-  static void SetUpTestSuite() {
-    fs::remove_all(root());
-    const auto cfg = world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml");
-    dataset::generate(cfg, root() / "tiny", false);
-  }
-  static void TearDownTestSuite() { fs::remove_all(root()); }
+  // The folder of this test process that holds the tiny dataset (as "tiny").
+  static const fs::path& root() { return test::tinyDatasetFolder(); }
 
   static CompareConfig config(const std::string& out) {
     const fs::path f = root() / (out + ".yaml");
@@ -92,7 +83,7 @@ TEST_F(CompareEndToEnd, SameConfigAndSeedGiveTheSameResults) {
 TEST_F(CompareEndToEnd, DatasetWhoseCheckFailsIsRefusedBeforeScoring) {
   static const plugin::Registry registry({fs::path(FEWGRASP_BINARY_DIR) / "lib" / "fewgrasp" / "plugins"});
   const fs::path damaged = root() / "damaged";
-  fs::copy(root() / "tiny", damaged, fs::copy_options::recursive);
+  fs::copy(test::tinyDataset(), damaged, fs::copy_options::recursive);
   fs::path label;
   for (const auto& e : fs::recursive_directory_iterator(damaged / "test1"))
     if (e.path().filename().string().rfind("q00_label.yaml") != std::string::npos) { label = e.path(); break; }

@@ -14,10 +14,9 @@
 
 #include "child_process.h"
 #include "fewgrasp/core/atomic_file.h"
-#include "fewgrasp/dataset/generator.h"
 #include "fewgrasp/learning/checkpoint.h"
 #include "fewgrasp/learning/distributed.h"
-#include "fewgrasp/world/world_config.h"
+#include "tiny_dataset.h"
 
 namespace fewgrasp::grconvnet {
 namespace {
@@ -28,23 +27,8 @@ using test::fileText;
 using test::finishWithin;
 using test::startFewgrasp;
 
-/// A folder of this test process with the tiny dataset, removed when the process ends.
-const fs::path& root() {
-  struct Folder {
-    fs::path root = fs::temp_directory_path() / ("fewgrasp_grconvnet_dist_test_" + std::to_string(::getpid()));
-    Folder() {
-      fs::remove_all(root);
-      dataset::generate(world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml"),
-                        root / "tiny", false);
-    }
-    ~Folder() {
-      std::error_code ignored;
-      fs::remove_all(root, ignored);
-    }
-  };
-  static const Folder folder;
-  return folder.root;
-}
+/// The scratch folder of this test process, the tiny dataset in it.
+const fs::path& root() { return test::tinyDatasetFolder(); }
 
 /// A training file for a small GR-ConvNet (4 base channels, 48 x 48 input, dropout on) on the
 /// tiny dataset.
@@ -55,7 +39,7 @@ fs::path config(const std::string& name, int batch_size, int steps, int validate
                                 "  plugin: grconvnet\n"
                                 "  params: {channels: 4, input_size: 48, dropout: 0.2}\n"
                                 "training:\n"
-                                "  dataset: " + (root() / "tiny").string() + "\n"
+                                "  dataset: " + test::tinyDataset().string() + "\n"
                                 "  steps: " + std::to_string(steps) + "\n"
                                 "  batch_size: " + std::to_string(batch_size) + "\n"
                                 "  learning_rate: 0.001\n"

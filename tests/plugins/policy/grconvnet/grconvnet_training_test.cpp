@@ -105,12 +105,9 @@ TEST(GrConvNetTraining, AdamStepsFitOneBatch) {
 #include <filesystem>
 #include <string>
 
-#include <unistd.h>
-
 #include "fewgrasp/core/error.h"
-#include "fewgrasp/dataset/generator.h"
 #include "fewgrasp/learning/training_guard.h"
-#include "fewgrasp/world/world_config.h"
+#include "tiny_dataset.h"
 
 namespace fewgrasp::grconvnet {
 namespace {
@@ -118,11 +115,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(GrConvNetTraining, TrainsWritesCheckpointsAndResumes) {
-  // Per process: two checkouts (or ctest -j) running this test at once must not share a folder.
-  const fs::path root = fs::temp_directory_path() / ("fewgrasp_grconvnet_train_test_" + std::to_string(::getpid()));
-  fs::remove_all(root);
-  dataset::generate(world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml"),
-                    root / "tiny", false);
+  const fs::path& root = test::tinyDatasetFolder();
   plugin::Params p = plugin::Params::defaults(GrConvNetPolicy::schema());
   p.set("channels", std::int64_t(8));
   p.set("input_size", std::int64_t(64));
@@ -132,7 +125,7 @@ TEST(GrConvNetTraining, TrainsWritesCheckpointsAndResumes) {
   plugin::Params t;
   for (const auto& spec : schema.specs())
     if (spec.default_value) t.set(spec.name, *spec.default_value);
-  t.set("dataset", (root / "tiny").string());
+  t.set("dataset", test::tinyDataset().string());
   t.set("steps", std::int64_t(4));
   t.set("batch_size", std::int64_t(2));
   t.set("checkpoint_every", std::int64_t(2));
@@ -188,7 +181,6 @@ TEST(GrConvNetTraining, TrainsWritesCheckpointsAndResumes) {
     EXPECT_NE(std::string(e.what()).find("training diverged at step "), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(root / "diverge" / "final.pt"));
-  fs::remove_all(root);
 }
 
 }  // namespace

@@ -12,12 +12,10 @@
 #include <gtest/gtest.h>
 
 #include "child_process.h"
-
 #include "fewgrasp/core/atomic_file.h"
-#include "fewgrasp/dataset/generator.h"
 #include "fewgrasp/learning/checkpoint.h"
 #include "fewgrasp/learning/distributed.h"
-#include "fewgrasp/world/world_config.h"
+#include "tiny_dataset.h"
 
 namespace fewgrasp::igml {
 namespace {
@@ -25,23 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-/// A folder of this test process with the tiny dataset, removed when the process ends.
-const fs::path& root() {
-  struct Folder {
-    fs::path root = fs::temp_directory_path() / ("fewgrasp_igml_dist_test_" + std::to_string(::getpid()));
-    Folder() {
-      fs::remove_all(root);
-      dataset::generate(world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml"),
-                        root / "tiny", false);
-    }
-    ~Folder() {
-      std::error_code ignored;
-      fs::remove_all(root, ignored);
-    }
-  };
-  static const Folder folder;
-  return folder.root;
-}
+/// The scratch folder of this test process, the tiny dataset in it.
+const fs::path& root() { return test::tinyDatasetFolder(); }
 
 /// A training file for a tiny IGML-P on the tiny dataset (3 meta-training tasks, 1 validation task).
 fs::path config(const std::string& name, int tasks_per_step, int steps) {
@@ -52,7 +35,7 @@ fs::path config(const std::string& name, int tasks_per_step, int steps) {
                                 "  params: {compact_channels: [4, 4, 4, 4], head_channels: 4, inner_lr: 30.0,\n"
                                 "           test_time_augmentation: none, appearance_gamma: 0}\n"
                                 "training:\n"
-                                "  dataset: " + (root() / "tiny").string() + "\n"
+                                "  dataset: " + test::tinyDataset().string() + "\n"
                                 "  steps: " + std::to_string(steps) + "\n"
                                 "  tasks_per_step: " + std::to_string(tasks_per_step) + "\n"
                                 "  support_shots: 1\n"

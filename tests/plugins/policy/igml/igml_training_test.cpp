@@ -5,17 +5,14 @@
 #include <fstream>
 #include <string>
 
-#include <unistd.h>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "fewgrasp/core/error.h"
-#include "fewgrasp/dataset/generator.h"
 #include "fewgrasp/learning/checkpoint.h"
 #include "fewgrasp/learning/training_guard.h"
-#include "fewgrasp/world/world_config.h"
 #include "igml_policy.h"
+#include "tiny_dataset.h"
 
 namespace fewgrasp::igml {
 namespace {
@@ -23,24 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-/// The tiny dataset, generated once per process into its own folder (ctest -j runs each test
-/// of this file as its own process) and removed when the process ends.
-const fs::path& tinyDataset() {
-  struct Folder {
-    fs::path root = fs::temp_directory_path() / ("fewgrasp_igml_train_test_" + std::to_string(::getpid()));
-    Folder() {
-      fs::remove_all(root);
-      dataset::generate(world::WorldConfig::load(fs::path(FEWGRASP_SOURCE_DIR) / "examples/datasets/tiny.yaml"),
-                        root / "tiny", false);
-    }
-    ~Folder() {
-      std::error_code ignored;
-      fs::remove_all(root, ignored);
-    }
-  };
-  static const Folder folder;
-  return folder.root;
-}
+using test::tinyDataset;
+using test::tinyDatasetFolder;
 
 plugin::Params smallPolicy() {
   plugin::Params p = plugin::Params::defaults(IgmlPolicy::schema(Variant::P));
@@ -55,7 +36,7 @@ TrainingRequest request(const IgmlPolicy& policy, const fs::path& out, std::int6
   const plugin::ParamSchema schema = policy.trainingSchema();  // kept: specs() refers into it
   for (const auto& spec : schema.specs())
     if (spec.default_value) t.set(spec.name, *spec.default_value);
-  t.set("dataset", (tinyDataset() / "tiny").string());
+  t.set("dataset", tinyDataset().string());
   t.set("steps", std::int64_t(4));
   t.set("query_per_task", std::int64_t(2));
   t.set("validation_tasks", std::int64_t(1));
@@ -84,7 +65,7 @@ std::vector<torch::Tensor> weightsOf(const fs::path& file) {
 TEST(IgmlTraining, FinalCheckpointIsTheMeanOfTheSnapshotsAlsoAcrossAResume) {
   // One run straight through: snapshots after steps 2, 3 and 4 are averaged.
   IgmlPolicy straight(smallPolicy(), Variant::P);
-  const TrainingSummary s = straight.train(request(straight, tinyDataset() / "straight", 2));
+  const TrainingSummary s = straight.train(request(straight, tinyDatasetFolder() / "straight", 2));
   ASSERT_EQ(s.steps, 4u);
   const learning::Checkpoint final_ckpt = learning::loadCheckpoint(s.final_checkpoint);
   EXPECT_EQ(final_ckpt.meta("averaged_snapshots"), "3");
@@ -94,14 +75,14 @@ TEST(IgmlTraining, FinalCheckpointIsTheMeanOfTheSnapshotsAlsoAcrossAResume) {
   std::vector<std::vector<torch::Tensor>> snapshots;
   for (int stop = 1; stop <= 4; ++stop) {
     IgmlPolicy part(smallPolicy(), Variant::P);
-    TrainingRequest r = request(part, tinyDataset() / "stepwise", 2);
+    TrainingRequest r = request(part, tinyDatasetFolder() / "stepwise", 2);
     r.resume = stop > 1;
     r.max_steps = 1;
     ASSERT_EQ(part.train(r).steps, std::size_t(stop));
-    if (stop >= 2) snapshots.push_back(weightsOf(tinyDataset() / "stepwise" / "last.pt"));
+    if (stop >= 2) snapshots.push_back(weightsOf(tinyDatasetFolder() / "stepwise" / "last.pt"));
   }
   const auto straight_mean = weightsOf(s.final_checkpoint);
-  const auto resumed_mean = weightsOf(tinyDataset() / "stepwise" / "final.pt");
+  const auto resumed_mean = weightsOf(tinyDatasetFolder() / "stepwise" / "final.pt");
   ASSERT_EQ(straight_mean.size(), snapshots[0].size());
   ASSERT_EQ(resumed_mean.size(), snapshots[0].size());
   bool last_differs = false;
@@ -123,7 +104,7 @@ TEST(IgmlTraining, PrefetchingTheNextStepsImagesTrainsTheSameWeights) {
   std::vector<torch::Tensor> runs[2];
   for (const bool prefetch : {false, true}) {
     IgmlPolicy policy(smallPolicy(), Variant::P);
-    TrainingRequest r = request(policy, tinyDataset() / (prefetch ? "prefetch_on" : "prefetch_off"), -1);
+    TrainingRequest r = request(policy, tinyDatasetFolder() / (prefetch ? "prefetch_on" : "prefetch_off"), -1);
     r.params.set("prefetch", prefetch);
     r.params.set("augment", true);  // every random draw of the batches is made on the loading thread
     ASSERT_EQ(policy.train(r).steps, 4u);
@@ -137,7 +118,7 @@ TEST(IgmlTraining, PrefetchingTheNextStepsImagesTrainsTheSameWeights) {
 TEST(IgmlTraining, AveragingThatWouldTakeNoSnapshotIsAnErrorNamingTheKeys) {
   IgmlPolicy policy(smallPolicy(), Variant::P);
   try {
-    policy.train(request(policy, tinyDataset() / "late", 4));
+    policy.train(request(policy, tinyDatasetFolder() / "late", 4));
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("training.average_from = 4 must be below training.steps = 4"));
@@ -148,7 +129,7 @@ TEST(IgmlTraining, AveragingThatWouldTakeNoSnapshotIsAnErrorNamingTheKeys) {
 // with NaN losses to a NaN final.pt and exit 0.
 TEST(IgmlTraining, DivergenceStopsNamingTheStepAndKeepsTheLastFiniteCheckpoint) {
   IgmlPolicy policy(smallPolicy(), Variant::P);
-  TrainingRequest r = request(policy, tinyDataset() / "diverge", -1);
+  TrainingRequest r = request(policy, tinyDatasetFolder() / "diverge", -1);
   r.params.set("meta_lr", 1e30);
   r.params.set("steps", std::int64_t(6));
   try {
@@ -165,7 +146,7 @@ TEST(IgmlTraining, DivergenceStopsNamingTheStepAndKeepsTheLastFiniteCheckpoint) 
 }
 
 TEST(IgmlTraining, ResumeWithAChangedLearningRateNeedsAllowChanges) {
-  const fs::path out = tinyDataset() / "changed";
+  const fs::path out = tinyDatasetFolder() / "changed";
   {
     IgmlPolicy first(smallPolicy(), Variant::P);
     TrainingRequest r = request(first, out, -1);
@@ -189,7 +170,7 @@ TEST(IgmlTraining, ResumeWithAChangedLearningRateNeedsAllowChanges) {
 }
 
 TEST(IgmlTraining, ResumingWithNoStepLeftSaysSoInsteadOfNanPercent) {
-  const fs::path out = tinyDataset() / "done";
+  const fs::path out = tinyDatasetFolder() / "done";
   IgmlPolicy policy(smallPolicy(), Variant::P);
   ASSERT_EQ(policy.train(request(policy, out, -1)).steps, 4u);
   IgmlPolicy again(smallPolicy(), Variant::P);
@@ -203,7 +184,7 @@ TEST(IgmlTraining, ResumingWithNoStepLeftSaysSoInsteadOfNanPercent) {
 
 TEST(IgmlTraining, CheckpointOfOneVariantIsRefusedByTheOther) {
   IgmlPolicy policy(smallPolicy(), Variant::P);
-  const TrainingSummary s = policy.train(request(policy, tinyDataset() / "variant", -1));
+  const TrainingSummary s = policy.train(request(policy, tinyDatasetFolder() / "variant", -1));
   const plugin::ParamSchema pn_schema = IgmlPolicy::schema(Variant::PN);
   plugin::Params q = plugin::Params::defaults(pn_schema);
   const plugin::Params small = smallPolicy();
@@ -222,7 +203,7 @@ TEST(IgmlTraining, CheckpointOfOneVariantIsRefusedByTheOther) {
 // trained on, the validation judges that split's tasks, and each validation's weights are kept.
 TEST(IgmlTraining, ValidationOnAnotherSplitJudgesItsTasksAndKeepsEachValidatedModel) {
   IgmlPolicy policy(smallPolicy(), Variant::P);
-  TrainingRequest r = request(policy, tinyDataset() / "val_split", -1);
+  TrainingRequest r = request(policy, tinyDatasetFolder() / "val_split", -1);
   r.params.set("validation_split", std::string("val_unseen"));
   r.params.set("validation_tasks", std::int64_t(0));  // all of them: tiny has one
   r.params.set("validate_every", std::int64_t(2));
@@ -244,7 +225,7 @@ TEST(IgmlTraining, ValidationOnAnotherSplitJudgesItsTasksAndKeepsEachValidatedMo
 TEST(IgmlTraining, AValidationSplitTheDatasetLacksOrTheTrainSplitIsRefusedNamingIt) {
   IgmlPolicy policy(smallPolicy(), Variant::P);
   for (const std::string split : {"val_unsen", "train"}) {
-    TrainingRequest r = request(policy, tinyDataset() / ("bad_val_" + split), -1);
+    TrainingRequest r = request(policy, tinyDatasetFolder() / ("bad_val_" + split), -1);
     r.params.set("validation_split", split);
     try {
       policy.train(r);
@@ -258,8 +239,8 @@ TEST(IgmlTraining, AValidationSplitTheDatasetLacksOrTheTrainSplitIsRefusedNaming
 // Imported single-object data (targets: []) has no demonstration to adapt to; IGML refuses it
 // by name instead of training on labels that say "no grasp here" everywhere.
 TEST(IgmlTraining, ATrainSplitWithAnIndiscriminateTaskIsRefusedNamingIt) {
-  const fs::path copy = tinyDataset() / "indiscriminate";
-  fs::copy(tinyDataset() / "tiny", copy, fs::copy_options::recursive);
+  const fs::path copy = tinyDatasetFolder() / "indiscriminate";
+  fs::copy(tinyDataset(), copy, fs::copy_options::recursive);
   const fs::path task = copy / "train" / "task_000" / "task.yaml";
   std::ifstream in(task);
   std::string text, line;
@@ -277,7 +258,7 @@ TEST(IgmlTraining, ATrainSplitWithAnIndiscriminateTaskIsRefusedNamingIt) {
   in.close();
   std::ofstream(task) << text;
   IgmlPolicy policy(smallPolicy(), Variant::P);
-  TrainingRequest r = request(policy, tinyDataset() / "indiscriminate_out", -1);
+  TrainingRequest r = request(policy, tinyDatasetFolder() / "indiscriminate_out", -1);
   r.params.set("dataset", copy.string());
   try {
     policy.train(r);
