@@ -11,7 +11,8 @@ function(fewgrasp_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE fewgrasp GTest::gtest GTest::gtest_main GTest::gmock
                         fewgrasp_warnings ${T_LIBRARIES})
-  # tests/support: helpers shared by tests of several areas (flat_image.h).
+  # tests/support: helpers shared by tests of several areas (flat_image.h, child_process.h,
+  # tiny_dataset.h, training_workers.h).
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   target_compile_definitions(${name} PRIVATE
     FEWGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -16,6 +16,7 @@
 #include "fewgrasp/learning/checkpoint.h"
 #include "fewgrasp/learning/distributed.h"
 #include "tiny_dataset.h"
+#include "training_workers.h"
 
 namespace fewgrasp::igml {
 namespace {
@@ -52,42 +53,24 @@ fs::path config(const std::string& name, int tasks_per_step, int steps) {
 using test::fileText;
 using test::finishWithin;
 using test::startFewgrasp;
+using test::trainToTheEnd;
+using test::weightsOf;
 
-/// Runs `fewgrasp train CONFIG --output OUT ARGS...` to its end; its output on failure.
-void train(const fs::path& cfg, const fs::path& out, const std::vector<std::string>& more = {}) {
-  std::vector<std::string> args{"train", cfg.string(), "--output", out.string()};
-  args.insert(args.end(), more.begin(), more.end());
-  const fs::path log = out.string() + ".log";
-  const int rc = finishWithin(startFewgrasp(args, {}, log), std::chrono::seconds(300));
-  ASSERT_EQ(rc, 0) << fileText(log);
-}
-
-/// Every weight and learned rate of a checkpoint (optimiser state left out), in order.
-std::vector<torch::Tensor> weightsOf(const fs::path& file) {
-  std::vector<torch::Tensor> w;
-  for (const auto& [name, t] : learning::loadCheckpoint(file).tensors)
-    if (name.rfind("adam.", 0) != 0 && name.rfind("average.", 0) != 0) w.push_back(t);
-  return w;
-}
-
-double maxDifference(const std::vector<torch::Tensor>& a, const std::vector<torch::Tensor>& b) {
-  EXPECT_EQ(a.size(), b.size());
-  double worst = 0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-    worst = std::max(worst, (a[i] - b[i]).abs().max().item<double>());
-  return worst;
+/// The largest difference of two checkpoints' weights and learned rates.
+double maxDifference(const learning::NamedTensors& a, const learning::NamedTensors& b) {
+  return test::largestDifference(a, b, test::Difference::Absolute);
 }
 
 TEST(IgmlDistributed, TwoWorkersWithAMetaBatchOf2BTrainTheWeightsOfOneProcessWith2B) {
   if (!learning::ProcessGroup::available()) GTEST_SKIP() << "built without c10d Gloo";
   // B = 2 tasks per worker, 2B = 4 per meta-step, k = 3 steps.
   const fs::path cfg = config("batch4", 4, 3);
-  train(cfg, root() / "one");
-  train(cfg, root() / "two", {"--nproc", "2"});
+  trainToTheEnd(cfg, root() / "one");
+  trainToTheEnd(cfg, root() / "two", {"--nproc", "2"});
   const auto one = weightsOf(root() / "one" / "final.pt"), two = weightsOf(root() / "two" / "final.pt");
   EXPECT_LT(maxDifference(one, two), 1e-5);
   // The comparison can fail: half the meta-batch (what each worker alone sees) trains other weights.
-  train(config("batch2", 2, 3), root() / "half");
+  trainToTheEnd(config("batch2", 2, 3), root() / "half");
   EXPECT_GT(maxDifference(one, weightsOf(root() / "half" / "final.pt")), 1e-4);
   // Only rank 0 reports: the summary is printed once.
   const std::string log = fileText(root() / "two.log");
@@ -97,38 +80,19 @@ TEST(IgmlDistributed, TwoWorkersWithAMetaBatchOf2BTrainTheWeightsOfOneProcessWit
 
 TEST(IgmlDistributed, ARunResumesWithAnotherNumberOfWorkers) {
   if (!learning::ProcessGroup::available()) GTEST_SKIP() << "built without c10d Gloo";
-  const fs::path cfg = config("resume", 2, 4);
-  train(cfg, root() / "straight");
-  train(cfg, root() / "two_then_one", {"--nproc", "2", "--max-steps", "2"});
-  train(cfg, root() / "two_then_one", {"--resume"});
-  train(cfg, root() / "one_then_two", {"--max-steps", "2"});
-  train(cfg, root() / "one_then_two", {"--resume", "--nproc", "2"});
-  const auto straight = weightsOf(root() / "straight" / "final.pt");
-  EXPECT_LT(maxDifference(straight, weightsOf(root() / "two_then_one" / "final.pt")), 1e-5);
-  EXPECT_LT(maxDifference(straight, weightsOf(root() / "one_then_two" / "final.pt")), 1e-5);
+  EXPECT_LT(test::differenceOfRunsResumedWithAnotherNumberOfWorkers(config("resume", 2, 4), root(), 2,
+                                                                    test::Difference::Absolute),
+            1e-5);
 }
 
 TEST(IgmlDistributed, AWorkerThatDiesMakesTheOtherStopWithAClearError) {
   if (!learning::ProcessGroup::available()) GTEST_SKIP() << "built without c10d Gloo";
-  // Two workers started by hand, meeting through a file store (the other rendezvous).
-  const fs::path cfg = config("long", 2, 100000), out = root() / "dies";
-  const std::vector<std::string> args{"train", cfg.string(), "--output", out.string(), "--dist-timeout", "60"};
-  const std::string store = "FEWGRASP_STORE_FILE=" + (root() / "dies_store").string();
-  const pid_t rank0 = startFewgrasp(args, {"RANK=0", "WORLD_SIZE=2", store}, root() / "dies_rank0.log");
-  const pid_t rank1 = startFewgrasp(args, {"RANK=1", "WORLD_SIZE=2", store}, root() / "dies_rank1.log");
-  // Both are training once rank 0 has written the checkpoint of step 1.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(180);
-  while (!fs::exists(out / "last.pt") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(fs::exists(out / "last.pt")) << fileText(root() / "dies_rank0.log");
-  ::kill(rank1, SIGKILL);
-  finishWithin(rank1, std::chrono::seconds(10));
-  const auto t0 = std::chrono::steady_clock::now();
-  const int rc = finishWithin(rank0, std::chrono::seconds(120));
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string log = fileText(root() / "dies_rank0.log");
-  EXPECT_EQ(rc, 1) << log;
-  EXPECT_LT(waited, 90.0) << "rank 0 should stop within its 60 s timeout, not hang";
+  // Two workers started by hand, meeting through a file store (the other rendezvous); one
+  // killed while both train.
+  const test::SurvivingWorker rank0 = test::killOneOfTwoWorkers(config("long", 2, 100000), root() / "dies", root(), "dies");
+  const std::string& log = rank0.log;
+  EXPECT_EQ(rank0.exit_code, 1) << log;
+  EXPECT_LT(rank0.seconds_to_stop, 90.0) << "rank 0 should stop within its 60 s timeout, not hang";
   EXPECT_THAT(log, HasSubstr("rank 0 of 2: summing the meta-gradient of step")) << log;
   EXPECT_THAT(log, HasSubstr("another worker died or did not answer within 60 s")) << log;
 }
