@@ -189,3 +189,46 @@ TEST(Check, RequireValidLooksOnlyAtTheTasksToBeScoredAndNamesTheFirstProblem) {
     EXPECT_NE(msg.find("targets: o1 and o2 are the same object"), std::string::npos) << msg;
   }
 }
+
+// The probe's corrupt labels that `eval` once scored without complaint: a grasp at x = 5000, an
+// angle of -400 degrees, a depth image that is all zero, an object id no object has. Each is
+// reported against its file.
+TEST(Check, TheProbesCorruptLabelValuesAreEachReportedNamingTheFile) {
+  const fs::path d = dataset_test::tempFolder("probe_values");
+  fs::copy(dataset_test::smallDataset(), d, fs::copy_options::recursive);
+  const fs::path task = d / "test1" / "task_000";
+  {
+    const fs::path label = task / "q00_label.yaml";
+    std::string text = readTextFile(label);
+    // The first object's first grasp far right of the image, the second object's at -400 degrees.
+    const auto x = text.find("x: ", text.find("grasps:"));
+    text.replace(x, text.find(',', x) - x, "x: 5000.00");
+    const auto second = text.find("  - id: ", text.find("  - id: ") + 1);
+    ASSERT_NE(second, std::string::npos) << label;
+    const auto angle = text.find("angle: ", text.find("grasps:", second));
+    text.replace(angle, text.find(',', angle) - angle, "angle: -400.00");
+    std::ofstream(label, std::ios::binary) << text;
+  }
+  replaceInFile(task / "q01_label.yaml", "  - id: ", "  - id: no_such_");
+  cv::imwrite((task / "s00_depth.png").string(), cv::Mat(448, 448, CV_16UC1, cv::Scalar(0)));
+  const CheckReport r = check(d);
+  EXPECT_TRUE(reported(r, "test1/task_000/q00_label.yaml", "grasp at (5000.00, ")) << dump(r);
+  EXPECT_TRUE(reported(r, "test1/task_000/q00_label.yaml", "is outside the 448x448 image")) << dump(r);
+  EXPECT_TRUE(reported(r, "test1/task_000/q00_label.yaml", "angle -400.00 is out of range; expected [0, 180) degrees")) << dump(r);
+  EXPECT_TRUE(reported(r, "test1/task_000/q01_label.yaml", "(no_such_")) << dump(r);
+  EXPECT_TRUE(reported(r, "test1/task_000/q01_label.yaml", "object is not in objects.yaml")) << dump(r);
+  EXPECT_TRUE(reported(r, "test1/task_000/s00_depth.png", "more than half of the pixels have no depth reading")) << dump(r);
+}
+
+// A missing instance map is one problem; the example's grasps are still judged against the
+// camera's image size, not called "outside the 0x0 image".
+TEST(Check, AMissingInstanceMapDoesNotMakeEveryGraspOutsideTheImage) {
+  const fs::path d = dataset_test::tempFolder("no_instances");
+  fs::copy(dataset_test::smallDataset(), d, fs::copy_options::recursive);
+  const fs::path task = d / "test1" / "task_000";
+  ASSERT_TRUE(fs::remove(task / "q00_instances.png"));
+  const CheckReport r = check(d);
+  EXPECT_TRUE(reported(r, "q00_instances.png", "missing")) << dump(r);
+  EXPECT_FALSE(reported(r, "q00_label.yaml", "outside the")) << dump(r);
+  EXPECT_FALSE(reported(r, "q00_label.yaml", "0x0")) << dump(r);
+}

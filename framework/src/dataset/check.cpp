@@ -104,7 +104,9 @@ cv::Mat readImage(Checker& c, const fs::path& f, int type, const char* what, con
 
 void checkGrasp(Checker& c, const fs::path& f, const std::string& where, const GraspLabel& g, const cv::Mat& inst,
                 int instance, bool on_object, const CameraModel* camera, const cv::Mat& depth, int line = 0) {
-  const int W = inst.cols, H = inst.rows;
+  // The camera's size, not the instance map's: a missing or refused map is empty (0x0), and
+  // every grasp would be reported outside it.
+  const int W = camera ? camera->intrinsics().width : inst.cols, H = camera ? camera->intrinsics().height : inst.rows;
   const auto& p = g.grasp;
   if (!(p.x >= 0 && p.y >= 0 && p.x <= W - 1 && p.y <= H - 1)) {
     c.add(f, where + ": grasp at (" + detail::num(p.x, 2) + ", " + detail::num(p.y, 2) + ") is outside the " +
