@@ -53,6 +53,24 @@ TEST(OmplUr5, UnknownPlannerNameIsAYamlErrorWithTheChoices) {
   }
 }
 
+// The probe's `planner timeout: nan` was caught only when the planner ran; it is a validation
+// error of the file, like a NaN in any other number of the plugin.
+TEST(OmplUr5, NonFiniteTimeoutIsRefusedAtValidationNamingFileLineAndKey) {
+  // strtod's spellings are refused as not finite; YAML's own (.nan, .inf) and an overflowing
+  // 1e999 as not a number: each with the key named.
+  for (const std::string bad : {"nan", "inf", "-inf", ".nan", ".inf", "1e999"}) {
+    try {
+      paramsFrom("planner: RRTConnect\ntimeout: " + bad + "\n");
+      ADD_FAILURE() << "timeout: " << bad << " was accepted";
+    } catch (const ValidationError& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("planner.yaml:2"));
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("planner.params.timeout: value '" + bad + "' is not a "));
+      if (bad.find_first_of(".e") == std::string::npos) EXPECT_THAT(e.what(), ::testing::HasSubstr("is not a finite number"));
+    }
+  }
+  EXPECT_THROW(paramsFrom("validity_resolution: nan\n"), ValidationError);
+}
+
 TEST(OmplUr5, BadDepthImageIsAnInvalidRequestNotAnException) {
   const ompl_ur5::OmplUr5Planner planner(plugin::Params::defaults(ompl_ur5::OmplUr5Planner::schema()));
   RgbdImage broken;  // empty images, default camera
