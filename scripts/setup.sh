@@ -22,6 +22,7 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   libmujoco-dev
   libcpp-httplib-dev nlohmann-json3-dev
+  clang-14 libclang-rt-14-dev   # scripts/sanitize.sh and scripts/fuzz.sh: ASan/UBSan + libFuzzer build
   chromium nodejs
 )
 
