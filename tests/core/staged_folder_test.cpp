@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
-#include <memory>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -53,10 +53,23 @@ TEST(StagedFolder, AnUnfinishedRunLeavesTheEarlierOutputUntouched) {
     writeTextAtomically(first.path() / "figures" / "a.png", "old figure");
     first.commit();
   }
-  auto killed = std::make_unique<StagedFolder>(root / "out", StagedFolder::Replace::EarlierRun);
-  writeTextAtomically(killed->path() / "report.md", "half");
-  const fs::path staging = killed->path();
-  killed.release();  // the process dies here: no commit, no clean-up  // NOLINT(bugprone-unused-return-value)
+  // The killed run: a child process stages, writes and ends without commit or clean-up (no
+  // destructor runs). A child rather than a leaked object, so LeakSanitizer has nothing to report.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    StagedFolder killed(root / "out", StagedFolder::Replace::EarlierRun);
+    writeTextAtomically(killed.path() / "report.md", "half");
+    std::_Exit(0);
+  }
+  int child_status = 0;
+  ASSERT_EQ(::waitpid(child, &child_status, 0), child);
+  ASSERT_TRUE(WIFEXITED(child_status) && WEXITSTATUS(child_status) == 0) << "the child failed to stage its run";
+  fs::path staging;
+  for (const auto& e : fs::directory_iterator(root))
+    if (e.path().filename() != "out") staging = e.path();
+  ASSERT_FALSE(staging.empty()) << "the killed run left no staging folder";
+  EXPECT_EQ(readTextFile(staging / "report.md"), "half");
   EXPECT_EQ(readTextFile(root / "out" / "report.md"), "old report");
   EXPECT_EQ(readTextFile(root / "out" / "figures" / "a.png"), "old figure");
   EXPECT_TRUE(fs::exists(staging));  // named as unfinished, beside
