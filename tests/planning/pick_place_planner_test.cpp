@@ -20,8 +20,17 @@ std::shared_ptr<const robot::RobotConfig> cell() {
   return c;
 }
 
+/// These tests judge paths, not speed (speed targets live in bench/ and `plan --benchmark`):
+/// each joint leg may take 30 s instead of the default 1 s of wall time, so that a loaded
+/// machine or the sanitizer build (several times slower) finds the same seeded path.
+PlannerSettings untimedSettings() {
+  PlannerSettings s;
+  s.timeout = 30.0;
+  return s;
+}
+
 const PickPlacePlanner& planner() {
-  static const PickPlacePlanner p(cell(), PlannerSettings{});
+  static const PickPlacePlanner p(cell(), untimedSettings());
   return p;
 }
 
@@ -181,7 +190,7 @@ TEST(PickPlacePlanner, BadSettingNamesItsValueAndConstraint) {
 }
 
 TEST(PickPlacePlanner, AnyOmplPlannerByNameCanPlan) {
-  PlannerSettings s;
+  PlannerSettings s = untimedSettings();
   s.planner = "BiTRRT";
   const PickPlacePlanner p(cell(), s);
   PickPlaceRequest req;
