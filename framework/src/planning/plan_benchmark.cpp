@@ -146,7 +146,7 @@ std::string table(const PickPlacePlanner& planner, const PlanBenchmarkRequest& r
   t << "| IK-feasible queries | " << feasible << " | |\n";
   t << "| approach success, IK-feasible | " << r.approachSolved(true) << "/" << feasible << " = "
     << pct(r.approachSolved(true), feasible) << " % | >= 99 % |\n";
-  t << "| approach planning time median | " << percentile(r.approachMs(), 0.5) << " ms | <= 50 ms |\n";
+  t << "| approach planning time median | " << percentile(r.approachMs(), 0.5) << " ms | <= 20 ms |\n";
   t << "| approach planning time p95 | " << percentile(r.approachMs(), 0.95) << " ms | <= 250 ms |\n";
   t << "| approach TCP path length median | " << std::setprecision(3) << percentile(lengths, 0.5) << " m | |\n"
     << std::setprecision(1);
