@@ -15,10 +15,11 @@ add_library(fewgrasp::fewgrasp ALIAS fewgrasp)
 target_include_directories(fewgrasp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# tinyxml (urdfdom's own XML parser): robot_model.cpp checks a URDF's joints for cycles first.
 target_link_libraries(fewgrasp
   PUBLIC Eigen3::Eigen opencv::core opencv::imgproc yaml-cpp spdlog::spdlog fmt::fmt
          fcl ompl::ompl urdfdom::urdfdom_all Boost::filesystem Boost::serialization Boost::system
-  PRIVATE opencv::imgcodecs opencv::features2d mujoco::mujoco ${CMAKE_DL_LIBS} Threads::Threads fewgrasp_warnings)
+  PRIVATE opencv::imgcodecs opencv::features2d mujoco::mujoco tinyxml ${CMAKE_DL_LIBS} Threads::Threads fewgrasp_warnings)
 target_compile_definitions(fewgrasp PRIVATE
   FEWGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(fewgrasp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -13,7 +13,7 @@ PACKAGES=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-features2d-dev
   libfcl-dev libccd-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools
+  liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools libtinyxml-dev
   libyaml-cpp-dev
   libtorch-dev libopenblas0-pthread libjemalloc-dev
   libgloo-dev

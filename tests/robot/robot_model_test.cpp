@@ -124,7 +124,23 @@ TEST(RobotModel, JointCycleIsRefusedNamingTheLinks) {
   ASSERT_NE(at, std::string::npos);
   xml.replace(at, from.size(), "<parent link=\"wrist_3_link\"/>\n    <child link=\"wrist_2_link\"/>");
   const std::string e = errorOf(xml, kUr5Chain);
-  EXPECT_THAT(e, HasSubstr("not reachable from the root 'base'"));
+  EXPECT_THAT(e, HasSubstr("joints form a cycle"));
   EXPECT_THAT(e, HasSubstr("wrist_2_link"));
   EXPECT_THAT(e, HasSubstr("wrist_3_link"));
+}
+
+// Found by fuzz_urdf (tests/fuzz/corpus/urdf/joint_child_is_its_parent.urdf): a joint whose
+// child is its own parent link, so urdfdom sees two roots and fails after it has tied the link
+// to itself by shared_ptr, leaking it (LeakSanitizer fails this test in build-sanitize/ if the
+// cycle reaches urdfdom). Refused before urdfdom parses, naming the link.
+TEST(RobotModel, AJointWhoseChildIsItsParentIsRefusedNamingTheLink) {
+  std::ifstream in(kUrdf);
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "<parent link=\"wrist_1_link\"/>\n    <child link=\"wrist_2_link\"/>";
+  const auto at = xml.find(from);
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, from.size(), "<parent link=\"wrist_1_link\"/>\n    <child link=\"wrist_1_link\"/>");
+  const std::string e = errorOf(xml, kUr5Chain);
+  EXPECT_THAT(e, HasSubstr("joints form a cycle wrist_1_link -> wrist_1_link"));
+  EXPECT_THAT(e, HasSubstr("test.urdf"));
 }

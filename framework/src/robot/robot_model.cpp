@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -23,6 +24,56 @@ Eigen::Isometry3d toEigen(const urdf::Pose& p) {
                    .toRotationMatrix();
   t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   return t;
+}
+
+/// Throws InputError when the joints' parent -> child links form a cycle (a link its own
+/// ancestor, also a joint whose child is its parent). urdfdom links a link to its children by
+/// shared_ptr before it looks for the root, so such a cycle is a reference cycle, and when
+/// urdfdom then fails (e.g. "two root links") it returns null and the cycle leaks with nothing
+/// left to cut it (found by tests/fuzz/fuzz_urdf). Text TinyXML cannot read is left to urdfdom,
+/// which reports it.
+void refuseJointCycles(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (!robot) return;
+  std::map<std::string, std::vector<std::string>> children;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* p = parent ? parent->Attribute("link") : nullptr;
+    const char* c = child ? child->Attribute("link") : nullptr;
+    if (p && c) children[p].push_back(c);
+  }
+  // Depth-first search with an explicit stack (a URDF may hold a chain of a million joints);
+  // a link met again while it is on the current path closes a cycle.
+  std::map<std::string, int> state;  // 0 unseen, 1 on the path, 2 done
+  for (const auto& entry : children) {
+    if (state[entry.first] != 0) continue;
+    std::vector<std::pair<std::string, std::size_t>> path{{entry.first, 0}};
+    state[entry.first] = 1;
+    while (!path.empty()) {
+      auto& [link, next] = path.back();
+      const std::vector<std::string>& kids = children[link];
+      if (next == kids.size()) {
+        state[link] = 2;
+        path.pop_back();
+        continue;
+      }
+      const std::string c = kids[next++];
+      if (state[c] == 1) {
+        std::string cycle;
+        auto it = std::find_if(path.begin(), path.end(), [&](const auto& e) { return e.first == c; });
+        for (; it != path.end(); ++it) cycle += it->first + " -> ";
+        throw InputError(source + ": invalid URDF: joints form a cycle " + cycle + c +
+                         " (a link its own ancestor); expected one tree");
+      }
+      if (state[c] == 0) {
+        state[c] = 1;
+        path.emplace_back(c, 0);
+      }
+    }
+  }
 }
 
 std::string joinNames(const std::vector<std::string>& names) {
@@ -94,6 +145,7 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
                                       const ChainNames& chain) {
   // urdfdom returns null on any error and only logs the reason (REFERENCE 7), so a null
   // model must become an exception here or callers crash later on a null pointer.
+  refuseJointCycles(xml, source);
   urdf::ModelInterfaceSharedPtr urdf;
   try {
     urdf = urdf::parseURDF(xml);
