@@ -22,6 +22,7 @@
 #   scripts/sanitize.sh -R 'RobotModel|Yaml' # only the tests whose names match (ctest -R)
 #   scripts/sanitize.sh --assertions         # _GLIBCXX_ASSERTIONS, whole suite
 #   scripts/sanitize.sh --configure-only     # configure build-sanitize and stop (fuzz.sh uses it)
+#   scripts/sanitize.sh --test-only -E Browser # run ctest on what build-sanitize holds (no setup, no build)
 #   BUILD_DIR=/tmp/bs JOBS=2 NICE=10 scripts/sanitize.sh
 #   CXX=g++ scripts/sanitize.sh              # ASan+UBSan with GCC (no fuzzer instrumentation)
 #   TARGETS="test_core test_dataset" scripts/sanitize.sh -R 'Core|Dataset'   # build only these
@@ -41,15 +42,19 @@ if [[ ${1:-} == -h || ${1:-} == --help ]]; then
 fi
 MODE=sanitize
 CONFIGURE_ONLY=0
-while [[ ${1:-} == --assertions || ${1:-} == --configure-only ]]; do
+TEST_ONLY=0
+while [[ ${1:-} == --assertions || ${1:-} == --configure-only || ${1:-} == --test-only ]]; do
   [[ $1 == --assertions ]] && MODE=assertions
   [[ $1 == --configure-only ]] && CONFIGURE_ONLY=1
+  [[ $1 == --test-only ]] && TEST_ONLY=1
   shift
 done
 JOBS=${JOBS:-2}
 NICE=${NICE:-10}
-scripts/setup.sh --deps
-if [[ $MODE == assertions ]]; then
+((TEST_ONLY)) || scripts/setup.sh --deps
+if ((TEST_ONLY)); then
+  if [[ $MODE == assertions ]]; then BUILD_DIR=${BUILD_DIR:-build-assert}; else BUILD_DIR=${BUILD_DIR:-build-sanitize}; fi
+elif [[ $MODE == assertions ]]; then
   BUILD_DIR=${BUILD_DIR:-build-assert}
   # Build type None: no per-configuration flags (so no NDEBUG); the flags are all ours.
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=None \
@@ -66,7 +71,7 @@ else
 fi
 ((CONFIGURE_ONLY)) && exit 0
 # shellcheck disable=SC2086  # TARGETS is a list of target names
-nice -n "$NICE" cmake --build "$BUILD_DIR" -j"$JOBS" ${TARGETS:+--target $TARGETS}
+((TEST_ONLY)) || nice -n "$NICE" cmake --build "$BUILD_DIR" -j"$JOBS" ${TARGETS:+--target $TARGETS}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 # libtorch, OpenBLAS and libgomp are not built with ASan; the allocations they keep until exit
 # are not ours to judge (scripts/sanitize.supp names them and nothing else).
