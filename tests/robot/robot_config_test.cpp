@@ -109,6 +109,15 @@ TEST(RobotConfig, DisabledPairWithUnknownLinkNamesIt) {
   EXPECT_THAT(e, HasSubstr("'shoulder' is no link"));
 }
 
+// Found by fuzz_robot_yaml: a collision block that is a scalar made yaml-cpp throw its own
+// exception (BadSubscript) out of RobotConfig::load instead of an InputError.
+TEST(RobotConfig, CollisionBlockThatIsNoMapIsAnInputError) {
+  // "|": the indented block below becomes one text scalar.
+  const auto f = variant("collision:\n", "collision: |\n", "scalar_collision");
+  const std::string e = errorOf(f);
+  EXPECT_THAT(e, HasSubstr("collision: expected a map with disabled_pairs and allowed_contacts"));
+}
+
 TEST(RobotConfig, HomeOutsideLimitsIsRefused) {
   const auto f = variant("home: [-1.5708,", "home: [7.0,", "home_limits");
   const std::string e = errorOf(f);

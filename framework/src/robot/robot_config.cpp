@@ -219,6 +219,12 @@ RobotConfig RobotConfig::load(const std::filesystem::path& file) {
     std::vector<std::pair<std::string, std::string>> out;
     const YAML::Node col = root["collision"];
     if (!col) return out;
+    // yaml-cpp throws its own exception when a scalar or a list is subscripted by a key
+    // (found by tests/fuzz/fuzz_robot_yaml): a collision block that is no map is a problem.
+    if (!col.IsMap()) {
+      if (second_is_obstacle) cfg.problem(col, "collision", "expected a map with disabled_pairs and allowed_contacts");
+      return out;
+    }
     const YAML::Node list = col[key];
     const std::string path = std::string("collision.") + key;
     if (!list) return out;
