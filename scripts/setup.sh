@@ -13,7 +13,7 @@ PACKAGES=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-features2d-dev
   libfcl-dev libccd-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools
+  liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools libtinyxml-dev
   libyaml-cpp-dev
   libtorch-dev libopenblas0-pthread libjemalloc-dev
   libgloo-dev
@@ -22,6 +22,7 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   libmujoco-dev
   libcpp-httplib-dev nlohmann-json3-dev
+  clang-14 libclang-rt-14-dev   # scripts/sanitize.sh and scripts/fuzz.sh: ASan/UBSan + libFuzzer build
   chromium nodejs
 )
 
