@@ -103,7 +103,6 @@ HeldFootprint footprintOf(double x, double y) {
   HeldFootprint f;
   f.extent_lo_m = Eigen::Vector2d(-x / 2, -y / 2);
   f.extent_hi_m = Eigen::Vector2d(x / 2, y / 2);
-  f.half_extent_m = f.extent_hi_m;
   return f;
 }
 

@@ -85,7 +85,6 @@ std::optional<HeldFootprint> heldFootprint(const RgbdImage& view, const PlanarGr
   for (const auto& p : xy) {
     f.radius_m = std::max(f.radius_m, (p - centroid).norm());
     const Eigen::Vector2d q = to_gripper * (p - centroid);
-    f.half_extent_m = f.half_extent_m.cwiseMax(q.cwiseAbs());
     f.extent_lo_m = f.extent_lo_m.cwiseMin(q);
     f.extent_hi_m = f.extent_hi_m.cwiseMax(q);
   }

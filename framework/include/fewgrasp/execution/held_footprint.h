@@ -46,12 +46,9 @@ std::optional<RaisedSurface> raisedSurfaceAt(const RgbdImage& view, const Eigen:
 struct HeldFootprint {
   Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();  ///< footprint centroid
   double radius_m = 0;                                 ///< farthest footprint point from the centroid
-  /// Farthest footprint point from the centroid along the gripper's x and y: the half sides of
-  /// a rectangle about the centroid, turned with the gripper, that holds the footprint.
-  Eigen::Vector2d half_extent_m = Eigen::Vector2d::Zero();
   /// The footprint's smallest and largest offsets from the centroid along the gripper's x and
-  /// y: a mug's handle makes them lopsided, and a rectangle of half sides half_extent_m about
-  /// the centroid is then much larger than the mug.
+  /// y: a mug's handle makes them lopsided, so a rectangle symmetric about the centroid would
+  /// be much larger than the mug.
   Eigen::Vector2d extent_lo_m = Eigen::Vector2d::Zero(), extent_hi_m = Eigen::Vector2d::Zero();
   double top_m = 0;                                    ///< highest footprint point above the table
 };
