@@ -72,7 +72,8 @@ std::optional<Eigen::Vector2d> insideFor(std::vector<Eigen::Vector2d> footprints
 // The box for a set of targets: an inside that holds one layer of them (targets dealt in
 // turn to 1, 2 or 3 layers until the largest layer fits the largest inside), and walls high
 // enough for the layers, so that every target of the scene can be inside the box at once.
-std::optional<std::pair<Eigen::Vector2d, double>> boxFor(const std::vector<ModelPtr>& targets, int copies, double gap) {
+std::optional<std::pair<Eigen::Vector2d, double>> boxFor(const std::vector<ModelPtr>& targets, int copies, double gap,
+                                                          std::size_t max_layers) {
   std::vector<Eigen::Vector2d> footprints;
   double tallest = 0;
   for (const ModelPtr& t : targets) {
@@ -82,7 +83,7 @@ std::optional<std::pair<Eigen::Vector2d, double>> boxFor(const std::vector<Model
   }
   std::sort(footprints.begin(), footprints.end(),
             [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.prod() > b.prod(); });
-  for (std::size_t layers = 1; layers <= 3 && layers <= footprints.size(); ++layers) {
+  for (std::size_t layers = 1; layers <= max_layers && layers <= footprints.size(); ++layers) {
     std::vector<Eigen::Vector2d> first;  // the largest layer: every layers-th footprint from the largest
     for (std::size_t k = 0; k < footprints.size(); k += layers) first.push_back(footprints[k]);
     const double walls = layers == 1 ? 0.0 : double(layers) * tallest + gap;
@@ -95,7 +96,7 @@ std::optional<std::pair<Eigen::Vector2d, double>> boxFor(const std::vector<Model
 // Targets of `families` (ids from `id_of`), each `copies` times, and a box that holds all of
 // them at once (containers large enough for every target of the scene: one dropped onto an
 // earlier one above the rim is not in the box). Targets are drawn again, up to a limit, until
-// they fit one box together. When no draw does: with `largest_if_none` the last draw and the
+// they fit one box together (first in one layer). When no draw does: with `largest_if_none` the last draw and the
 // largest box (inside kMaxContainerInner*, walls for two layers), else InputError.
 std::pair<ModelPtr, std::vector<ModelPtr>> buildBoxAndTargets(const std::vector<std::string>& families,
                                                                const std::function<std::string(std::size_t)>& id_of,
@@ -103,10 +104,12 @@ std::pair<ModelPtr, std::vector<ModelPtr>> buildBoxAndTargets(const std::vector<
   constexpr int kTries = 100;
   constexpr double kGap = 0.015;  // between footprints and walls: room for the placing's margins and what depth cannot see
   std::vector<ModelPtr> targets;
-  for (int t = 0; t < kTries; ++t) {
+  // One layer where some draw fits it (a deep bin looks unlike the boxes the policies learnt),
+  // else up to three.
+  for (int t = 0; t < 2 * kTries; ++t) {
     targets.clear();
     for (std::size_t k = 0; k < families.size(); ++k) targets.push_back(build(families[k], id_of(k), rng));
-    if (const auto box = boxFor(targets, copies, kGap))
+    if (const auto box = boxFor(targets, copies, kGap, t < kTries ? 1 : 3))
       return {std::make_shared<const world::ObjectModel>(
                   world::containerBox("box_o2", box->first.x(), box->first.y(), rng, box->second)),
               targets};
@@ -121,7 +124,7 @@ std::pair<ModelPtr, std::vector<ModelPtr>> buildBoxAndTargets(const std::vector<
   }
   throw InputError(fmt::format("experiment_scenes: no draw of {} ({} of each) in {} tries fits one box of at most {} x {} m "
                                "inside, {} m deep; ask for fewer copies or take a family out of `families` for pick_place",
-                               fmt::join(families, ", "), copies, kTries, world::kMaxContainerInnerLength,
+                               fmt::join(families, ", "), copies, 2 * kTries, world::kMaxContainerInnerLength,
                                world::kMaxContainerInnerWidth, world::kMaxContainerWallHeight));
 }
 
